@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="cplane" guid="{d10f1209-b6d0-dff2-e9bb-2e82cc4d7258}" description="Tethered ocean current turbine (the 1/30-scale Aquantis C-Plane of VanZwieten et al. 2006): 18-state rigid body, hydrofoils with stall, rotors, cables and yoke, trim and eigenvalues" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="cplane" guid="{7a12a23b-7554-712e-f91a-a206a0ae21d8}" description="Tethered ocean current turbine (the 1/30-scale Aquantis C-Plane of VanZwieten et al. 2006): 18-state rigid body, hydrofoils with stall, rotors, cables and yoke, trim and eigenvalues" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cplane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -521,6 +521,9 @@
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="148" description="largest internal step" causality="parameter" variability="fixed">
       <Real unit="s" min="0.000001" max="10000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="stall_transition" valueReference="149" description="band of angle of attack beyond the polar&apos;s ends (+-22 deg) over which a foil&apos;s loads pass smoothly from the polar&apos;s end values to the stalled flat plate&apos;s (eq. 13); 0: the paper&apos;s sharp switch" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.17453292519943295" start="0.017453292519943295"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -86,6 +86,12 @@ impl FoilPolar {
     pub fn is_stalled(&self, alpha_rad: f64) -> bool {
         !(alpha_rad >= self.stall_angle_low() && alpha_rad <= self.stall_angle_high())
     }
+
+    /// How far (rad, >= 0) `alpha_rad` lies beyond the nearer end of the unstalled range: 0
+    /// inside it (NaN for NaN).
+    pub fn past_stall(&self, alpha_rad: f64) -> f64 {
+        (alpha_rad - self.stall_angle_high()).max(self.stall_angle_low() - alpha_rad).max(0.0)
+    }
 }
 
 /// Hydrodynamic area (m^2) of a finite wing: the planform area b c scaled by McCormick's (1979)
@@ -115,6 +121,10 @@ pub struct FoilGeometry {
     pub flat_plate_normal: f64,
     /// Flat-plate drag coefficient for flow along the plate, C_dfp^t (dimensionless).
     pub flat_plate_tangential: f64,
+    /// Width (rad, >= 0) of the band of angles of attack just beyond the polar's ends over which
+    /// the loads pass smoothly from the polar's end values to the flat plate's
+    /// ([`stall_blend_weight`]); 0 is the paper's sharp switch.
+    pub stall_transition: f64,
 }
 
 /// Loads on one lifting surface.
@@ -122,7 +132,7 @@ pub struct FoilGeometry {
 pub struct FoilLoads {
     /// Force in body axes (N), applied at the quarter chord.
     pub force: Vector3<f64>,
-    /// Moment about the foil's quarter chord in body axes (N m); zero when stalled.
+    /// Moment about the foil's quarter chord in body axes (N m); zero when fully stalled.
     pub moment: Vector3<f64>,
     /// Angle of attack (rad), wrapped to (-pi, pi].
     pub alpha: f64,
@@ -221,13 +231,34 @@ pub fn flat_plate_force_foil_frame(rho: f64, geom: &FoilGeometry, u_rel_foil: Ve
     )
 }
 
+/// The flat plate's share of a foil's loads `past` (rad) beyond its stall angle, over a
+/// transition band of `width` (rad): the smooth step 3 s^2 - 2 s^3 of s = past / width, 0 at the
+/// stall angle and 1 from the band's end on, with no jump in value or slope at either end; a zero
+/// width gives the sharp switch of eq. (13) (1 for any past > 0). Not in the paper, whose switch is
+/// sharp: a foil held at its stall angle by its own loads (lift lost past it, regained before it)
+/// then slides along the switch, a discontinuity no error-controlled integrator crosses in finite
+/// steps; a real section's lift falls over a few degrees past its maximum.
+// paper 000 eq. (13), stall onset (estimated smooth switch)
+pub fn stall_blend_weight(past: f64, width: f64) -> f64 {
+    if !(past > 0.0) {
+        return 0.0;
+    }
+    if !(width > 0.0) || past >= width {
+        return 1.0;
+    }
+    let s = past / width;
+    s * s * (3.0 - 2.0 * s)
+}
+
 /// Loads on a lifting surface: the polar's lift, drag and quarter-chord moment while the angle
 /// of attack is within the polar (eqs. (10)-(11)), else a flat plate in the hydrofoil frame with
-/// no quarter-chord moment (eqs. (13)-(15)). Zero relative velocity gives zero loads and
-/// alpha = theta_H. The moment about the CG is [`moment_about`] (eqs. (12)/(16)).
+/// no quarter-chord moment (eqs. (13)-(15)), the two blended over `geom.stall_transition` beyond
+/// the polar's ends ([`stall_blend_weight`], the polar held at its end values there). Zero
+/// relative velocity gives zero loads and alpha = theta_H. The moment about the CG is
+/// [`moment_about`] (eqs. (12)/(16)).
 ///
 /// * `polar` - section coefficients over the unstalled range.
-/// * `geom` - area, chord and flat-plate coefficients.
+/// * `geom` - area, chord, flat-plate coefficients and stall transition.
 /// * `rho` - water density (kg/m^3).
 /// * `u_rel` - velocity of the foil's quarter chord relative to the water, body axes (m/s)
 ///   (eq. (9): u + omega x l_CG/cf - current).
@@ -236,26 +267,24 @@ pub fn flat_plate_force_foil_frame(rho: f64, geom: &FoilGeometry, u_rel_foil: Ve
 // paper 000 eqs. (10)-(15)
 pub fn foil_loads(polar: &FoilPolar, geom: &FoilGeometry, rho: f64, u_rel: Vector3<f64>, pitch: f64) -> FoilLoads {
     let alpha = angle_of_attack(u_rel, pitch);
-    let stalled = polar.is_stalled(alpha);
-    if stalled {
-        let l_bh = rotation_foil_to_body(pitch);
-        let u_h = l_bh.transpose() * u_rel;
-        let force = l_bh * flat_plate_force_foil_frame(rho, geom, u_h);
-        FoilLoads {
-            force,
-            moment: Vector3::zeros(),
-            alpha,
-            stalled,
-        }
-    } else {
+    let plate_share = stall_blend_weight(polar.past_stall(alpha), geom.stall_transition);
+    let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
+    if plate_share < 1.0 {
         let (cl, cd, cm) = polar.eval(alpha);
         let q = dynamic_pressure_force(rho, geom.area, u_rel);
-        FoilLoads {
-            force: lift_drag_to_body(q * cl, q * cd, u_rel),
-            moment: quarter_chord_moment(q, geom.chord, cm),
-            alpha,
-            stalled,
-        }
+        force += lift_drag_to_body(q * cl, q * cd, u_rel) * (1.0 - plate_share);
+        moment += quarter_chord_moment(q, geom.chord, cm) * (1.0 - plate_share);
+    }
+    if plate_share > 0.0 {
+        let l_bh = rotation_foil_to_body(pitch);
+        let u_h = l_bh.transpose() * u_rel;
+        force += l_bh * flat_plate_force_foil_frame(rho, geom, u_h) * plate_share;
+    }
+    FoilLoads {
+        force,
+        moment,
+        alpha,
+        stalled: polar.is_stalled(alpha),
     }
 }
 
@@ -453,6 +482,7 @@ mod tests {
             chord: 0.2,
             flat_plate_normal: 1.2,
             flat_plate_tangential: 0.05,
+            stall_transition: 0.0,
         }
     }
 
@@ -560,6 +590,35 @@ mod tests {
         assert!(!inside.stalled);
         let below = foil_loads(&p, &g, RHO, Vector3::new(1.0, 0.0, (-25f64.to_radians()).tan()), 0.0);
         assert!(below.stalled);
+    }
+
+    #[test]
+    fn the_stall_transition_blends_without_a_jump() {
+        let p = thin_polar();
+        let sharp = geom();
+        let smooth = FoilGeometry { stall_transition: 2f64.to_radians(), ..geom() };
+        let at = |g: &FoilGeometry, deg: f64| foil_loads(&p, g, RHO, Vector3::new(2.0, 0.0, 0.0), deg.to_radians());
+        // Just past the polar's 20 deg end: the sharp switch drops most of the lift at once, the
+        // transition almost nothing; both are flagged stalled.
+        let (inside, sharp_past, smooth_past) = (at(&sharp, 20.0 - 1e-6), at(&sharp, 20.0 + 1e-6), at(&smooth, 20.0 + 1e-6));
+        assert!((inside.force - sharp_past.force).norm() > 0.5 * inside.force.norm());
+        assert!((inside.force - smooth_past.force).norm() < 1e-6 * inside.force.norm());
+        assert!(sharp_past.stalled && smooth_past.stalled && !inside.stalled);
+        // From the band's end on, the flat plate alone; in the middle, half of each.
+        assert!((at(&smooth, 22.0 + 1e-9).force - at(&sharp, 22.0).force).norm() < 1e-6);
+        let (mid, plate) = (at(&smooth, 21.0), at(&sharp, 21.0));
+        let attached = {
+            let q = dynamic_pressure_force(RHO, sharp.area, Vector3::new(2.0, 0.0, 0.0));
+            let (cl, cd, _) = p.eval(21f64.to_radians());
+            lift_drag_to_body(q * cl, q * cd, Vector3::new(2.0, 0.0, 0.0))
+        };
+        assert!((mid.force - (plate.force + attached) * 0.5).norm() < 1e-9 * attached.norm());
+        // Negative stall alike, and the weight itself.
+        assert!((at(&smooth, -20.0 - 1e-6).force - at(&smooth, -20.0 + 1e-6).force).norm() < 1e-5 * inside.force.norm());
+        assert_eq!(stall_blend_weight(0.0, 0.1), 0.0);
+        assert_eq!(stall_blend_weight(0.05, 0.1), 0.5);
+        assert_eq!(stall_blend_weight(0.1, 0.1), 1.0);
+        assert_eq!(stall_blend_weight(1e-12, 0.0), 1.0);
     }
 
     #[test]
