@@ -19,7 +19,7 @@ use dynamics::{derivatives, ix, Diagnostics, Inputs, State, N};
 use interface::*;
 use nalgebra::Vector3;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 pub use interface::VARIABLES;
 
@@ -53,8 +53,11 @@ pub static INFO: ModelInfo = ModelInfo {
 };
 
 /// Reads the tables from the FMU's resources (or the defaults compiled in, when the host gives
-/// no resource location).
-fn load_tables(resources: Option<&Path>) -> Result<Tables, String> {
+/// no resource location). The parsed tables of the last texts read are kept for the process: a
+/// host that instantiates many C-Planes from one FMU (a campaign, a fuzzer) parses the 53 kB rotor
+/// table once, not at every fmi2Instantiate.
+fn load_tables(resources: Option<&Path>) -> Result<Arc<Tables>, String> {
+    static LAST: Mutex<Option<(String, String, Arc<Tables>)>> = Mutex::new(None);
     let read = |name: &str, fallback: &str| -> Result<String, String> {
         match resources {
             Some(dir) => std::fs::read_to_string(dir.join(name))
@@ -62,12 +65,24 @@ fn load_tables(resources: Option<&Path>) -> Result<Tables, String> {
             None => Ok(fallback.to_string()),
         }
     };
-    let polar =
-        FoilPolar::from_csv(&read("foil_naca65618.csv", FOIL_CSV)?).map_err(|e| format!("foil_naca65618.csv: {e}"))?;
-    let rotor = read("rotor_performance.csv", ROTOR_CSV)?;
+    let (foil, rotor) = (read("foil_naca65618.csv", FOIL_CSV)?, read("rotor_performance.csv", ROTOR_CSV)?);
+    // A poisoned lock only means another thread panicked while holding it: the entry is whole.
+    let mut last = LAST.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((f, r, tables)) = last.as_ref() {
+        if *f == foil && *r == rotor {
+            return Ok(Arc::clone(tables));
+        }
+    }
+    let tables = Arc::new(parse_tables(&foil, &rotor)?);
+    *last = Some((foil, rotor, Arc::clone(&tables)));
+    Ok(tables)
+}
+
+fn parse_tables(foil: &str, rotor: &str) -> Result<Tables, String> {
+    let polar = FoilPolar::from_csv(foil).map_err(|e| format!("foil_naca65618.csv: {e}"))?;
     let axes = ["axial_velocity", "rpm", "pitch_deg"];
-    let thrust = GridTable::from_csv(&rotor, &axes, "thrust").map_err(|e| format!("rotor_performance.csv: {e}"))?;
-    let torque = GridTable::from_csv(&rotor, &axes, "torque").map_err(|e| format!("rotor_performance.csv: {e}"))?;
+    let thrust = GridTable::from_csv(rotor, &axes, "thrust").map_err(|e| format!("rotor_performance.csv: {e}"))?;
+    let torque = GridTable::from_csv(rotor, &axes, "torque").map_err(|e| format!("rotor_performance.csv: {e}"))?;
     if thrust.axes() != torque.axes() {
         return Err("rotor_performance.csv: thrust and torque must share one grid".into());
     }
@@ -76,7 +91,7 @@ fn load_tables(resources: Option<&Path>) -> Result<Tables, String> {
 
 pub fn construct(resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
     Ok(Box::new(Continuous::new(CPlane {
-        tables: Arc::new(load_tables(resources)?),
+        tables: load_tables(resources)?,
         cfg: None,
         was_surfaced: false,
         highest_part: None,

@@ -7,7 +7,7 @@ use crate::variables::Values;
 fn config_with(setup: impl FnOnce(&mut Values)) -> (Config, Values) {
     let mut v = Values::from_table(VARIABLES);
     setup(&mut v);
-    let tables = Arc::new(load_tables(None).unwrap());
+    let tables = load_tables(None).unwrap();
     (Config::read(&v, tables).unwrap(), v)
 }
 
