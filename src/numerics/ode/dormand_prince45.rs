@@ -1,4 +1,4 @@
-use super::{all_finite, eval, OdeSystem, StepMethod, Stats, Tolerances, Trial};
+use super::{all_finite, eval, step_method_fields, OdeSystem, StepMethod, Stats, Tolerances, Trial};
 
 /// Dormand & Prince (1980) RK5(4)7M nodes c_i.
 pub(super) const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -82,25 +82,7 @@ impl StepMethod for DormandPrince45 {
     const EXPONENT: f64 = 1.0 / 5.0;
     const SAFETY: f64 = 0.9;
 
-    fn dim(&self) -> usize {
-        self.n
-    }
-
-    fn stats_mut(&mut self) -> &mut Stats {
-        &mut self.stats
-    }
-
-    fn counters(&self) -> &Stats {
-        &self.stats
-    }
-
-    fn h(&self) -> f64 {
-        self.h
-    }
-
-    fn h_mut(&mut self) -> &mut f64 {
-        &mut self.h
-    }
+    step_method_fields!();
 
     fn begin(&mut self, sys: &mut dyn OdeSystem, t: f64, x: &[f64]) -> Result<(), String> {
         self.x.copy_from_slice(x);

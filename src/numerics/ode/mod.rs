@@ -169,6 +169,33 @@ pub(crate) enum Trial {
     Failed(String),
 }
 
+/// The [`StepMethod`] accessors of a method struct with the fields `n: usize` (states), `h: f64`
+/// (the step-size suggestion) and `stats: Stats`, as every method here has.
+macro_rules! step_method_fields {
+    () => {
+        fn dim(&self) -> usize {
+            self.n
+        }
+
+        fn stats_mut(&mut self) -> &mut Stats {
+            &mut self.stats
+        }
+
+        fn counters(&self) -> &Stats {
+            &self.stats
+        }
+
+        fn h(&self) -> f64 {
+            self.h
+        }
+
+        fn h_mut(&mut self) -> &mut f64 {
+            &mut self.h
+        }
+    };
+}
+pub(crate) use step_method_fields;
+
 /// One-step method plugged into the shared step-size driver `drive`.
 pub(crate) trait StepMethod: Clone + Send + 'static {
     /// Name used in error messages.

@@ -1,5 +1,5 @@
 use super::w_matrix::{JacobianPolicy, WMatrix};
-use super::{all_finite, eval, OdeSystem, StepMethod, Stats, Tolerances, Trial};
+use super::{all_finite, eval, step_method_fields, OdeSystem, StepMethod, Stats, Tolerances, Trial};
 
 /// Rang & Angermann (2005), "New Rosenbrock W-methods of order 3 for partial differential
 /// algebraic equations of index 1", BIT 45, 761-787: ROS34PW2, in the form
@@ -126,25 +126,7 @@ impl StepMethod for Ros34pw2 {
     const SAFETY: f64 = 0.9;
     const PI: Option<(f64, f64)> = Some((0.7 / 3.0, 0.4 / 3.0));
 
-    fn dim(&self) -> usize {
-        self.n
-    }
-
-    fn stats_mut(&mut self) -> &mut Stats {
-        &mut self.stats
-    }
-
-    fn counters(&self) -> &Stats {
-        &self.stats
-    }
-
-    fn h(&self) -> f64 {
-        self.h
-    }
-
-    fn h_mut(&mut self) -> &mut f64 {
-        &mut self.h
-    }
+    step_method_fields!();
 
     fn set_scales(&mut self, typical: &[f64]) -> Result<(), String> {
         self.w.set_scales(Self::NAME, typical)

@@ -1,5 +1,5 @@
 use super::w_matrix::{JacobianPolicy, WMatrix};
-use super::{all_finite, eval, OdeSystem, StepMethod, Stats, Tolerances, Trial};
+use super::{all_finite, eval, step_method_fields, OdeSystem, StepMethod, Stats, Tolerances, Trial};
 
 /// Shampine & Reichelt (1997) modified Rosenbrock formula: `d = 1/(2+sqrt 2)`.
 const ROS_D: f64 = 0.292_893_218_813_452_5;
@@ -85,25 +85,7 @@ impl StepMethod for Rosenbrock23 {
     const EXPONENT: f64 = 1.0 / 3.0;
     const SAFETY: f64 = 0.8;
 
-    fn dim(&self) -> usize {
-        self.n
-    }
-
-    fn stats_mut(&mut self) -> &mut Stats {
-        &mut self.stats
-    }
-
-    fn counters(&self) -> &Stats {
-        &self.stats
-    }
-
-    fn h(&self) -> f64 {
-        self.h
-    }
-
-    fn h_mut(&mut self) -> &mut f64 {
-        &mut self.h
-    }
+    step_method_fields!();
 
     fn set_scales(&mut self, typical: &[f64]) -> Result<(), String> {
         self.set_jacobian_scale(typical)
