@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flying_yacht" guid="{b68ed415-b00f-f036-bc80-a20ef845d0dc}" description="Flying (hydrofoil) motor yacht of paper 002: 6-DOF lumped-parameter model with hull, four J-foil legs, four foils and two rudders in a water-air medium and Airy waves, six appendage subsystems driven by control forces (eq. 44)" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flying_yacht" guid="{9d6b8551-4fc5-1562-06fd-da547b03c8ec}" description="Flying (hydrofoil) motor yacht of paper 002: 6-DOF lumped-parameter model with hull, four J-foil legs, four foils and two rudders in a water-air medium and Airy waves, six appendage subsystems driven by control forces (eq. 44)" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flying_yacht" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -656,6 +656,9 @@
     </ScalarVariable>
     <ScalarVariable name="internal_steps" valueReference="196" description="accepted integrator steps since initialisation" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wetted_chord" valueReference="197" description="how eq. (32) measures the wetted chord of a component whose span is partly under water: 0 along its mid-span chord, as printed (S_z = L_w B_w: a dihedral foil with a dry mid-span has no wetted bottom, whatever its wetted span); 1 where the span is wetted (the bottom cut into 8 spanwise strips, each with its own wetted chord: S_z the wetted bottom area, L_w and the chord&apos;s wetted heights the strips&apos; means weighted by their wetted chord)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

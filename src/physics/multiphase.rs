@@ -64,42 +64,96 @@ pub fn mixture_viscosity(gamma: f64, mu_water: f64, mu_air: f64) -> f64 {
 const STRIPS_X: usize = 6;
 const STRIPS_Y: usize = 3;
 
+/// How eq. (32) measures the wetted chord of a component whose span is partly under water.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum WettedChord {
+    /// As printed: L_w, H_dw and H_pw along the mid-span chord (EA, EA1, EA2, EA3), and S_z =
+    /// L_w B_w, eq. (31). A dihedral foil whose mid-span is dry has S_z = 0 whatever its wetted
+    /// span B_w.
+    #[default]
+    MidSpan,
+    /// The chordwise lengths taken where the span is wetted: the bottom face cut into
+    /// SPAN_STRIPS strips along the span, each with its own wetted chord L_j (its trailing and
+    /// leading edge points, the edge rule of eq. 32) and wetted heights; S_z = sum L_j dy (the
+    /// wetted bottom area, as reading guide B.4 integrates the volume), L_w, H_dw, H_pw their
+    /// means weighted by L_j (so that S_y = 1/2 (H_dw + H_pw) L_w is taken where the bottom is
+    /// wet). The same as MidSpan when every strip is alike (no heel against the surface).
+    SpanStrips,
+}
+
+/// Number of spanwise strips of WettedChord::SpanStrips.
+pub const SPAN_STRIPS: usize = 8;
+
 /// Immersion of a box at `origin` (earth frame, m) with local-to-earth rotation `to_earth`, given
-/// the depth below the local surface of any earth point.
-///
-/// Wetted lengths, eqs. (31)-(33): L_w along the bottom chord edge (EA to EA1), B_w along the
-/// bottom span edge (EO2 to EO4), the wetted heights at the trailing and leading edges
-/// (EA-EA3, EA1-EA2) and at the two span ends (EO2-EP2, EO4-EP4); S_x, S_y, S_z and S_w, eqs.
-/// (30)-(31), and gamma, eq. (29). The displaced volume (not given in the paper: reading guide B.4)
-/// is the box integrated in STRIPS_X x STRIPS_Y strips, each wetted over the immersed part of its
-/// thickness; its centroid from the same strips.
-// paper 002 eqs. (29)-(35)
+/// the depth below the local surface of any earth point, eq. (32) read as printed
+/// ([`WettedChord::MidSpan`]).
 pub fn immersion(
     shape: &BoxShape,
     origin: Vector3<f64>,
     to_earth: &Matrix3<f64>,
     depth: &mut dyn FnMut(Vector3<f64>) -> f64,
 ) -> Immersion {
+    immersion_with(shape, origin, to_earth, depth, WettedChord::MidSpan)
+}
+
+/// Immersion of a box at `origin` (earth frame, m) with local-to-earth rotation `to_earth`, given
+/// the depth below the local surface of any earth point.
+///
+/// Wetted lengths, eqs. (31)-(33): L_w along the bottom chord edge (EA to EA1; or per spanwise
+/// strip, `chord`), B_w along the bottom span edge (EO2 to EO4), the wetted heights at the
+/// trailing and leading edges (EA-EA3, EA1-EA2) and at the two span ends (EO2-EP2, EO4-EP4);
+/// S_x, S_y, S_z and S_w, eqs. (30)-(31), and gamma, eq. (29). The displaced volume (not given in
+/// the paper: reading guide B.4) is the box integrated in STRIPS_X x STRIPS_Y strips, each wetted
+/// over the immersed part of its thickness; its centroid from the same strips.
+// paper 002 eqs. (29)-(35)
+pub fn immersion_with(
+    shape: &BoxShape,
+    origin: Vector3<f64>,
+    to_earth: &Matrix3<f64>,
+    depth: &mut dyn FnMut(Vector3<f64>) -> f64,
+    chord: WettedChord,
+) -> Immersion {
     let (l, b, h) = (shape.length, shape.span, shape.height);
     let at = |x: f64, y: f64, z: f64| origin + to_earth * Vector3::new(x, y, z);
     let mut d = |x: f64, y: f64, z: f64| depth(at(x, y, z));
-    let ea = d(0.0, 0.0, 0.0);
-    let ea1 = d(l, 0.0, 0.0);
-    let ea3 = d(0.0, 0.0, -h);
-    let ea2 = d(l, 0.0, -h);
     let eo2 = d(0.0, 0.5 * b, 0.0);
     let eo4 = d(0.0, -0.5 * b, 0.0);
     let ep2 = d(0.0, 0.5 * b, -h);
     let ep4 = d(0.0, -0.5 * b, -h);
-    let lw = l * edge_fraction(ea, ea1);
     let bw = b * edge_fraction(eo2, eo4);
-    let h_te = h * edge_fraction(ea, ea3);
-    let h_le = h * edge_fraction(ea1, ea2);
+    // The wetted chord and the wetted heights of the chord at span station y, and S_z.
+    let mut station = |y: f64| {
+        let (te, le) = (d(0.0, y, 0.0), d(l, y, 0.0));
+        let (te_top, le_top) = (d(0.0, y, -h), d(l, y, -h));
+        (l * edge_fraction(te, le), h * edge_fraction(te, te_top), h * edge_fraction(le, le_top))
+    };
+    let (lw, h_te, h_le, sz) = match chord {
+        WettedChord::MidSpan => {
+            let (lw, h_te, h_le) = station(0.0);
+            (lw, h_te, h_le, lw * bw)
+        }
+        WettedChord::SpanStrips => {
+            let dy = b / SPAN_STRIPS as f64;
+            let (mut sz, mut l2, mut lh_te, mut lh_le) = (0.0, 0.0, 0.0, 0.0);
+            for j in 0..SPAN_STRIPS {
+                let (lj, te, le) = station(((j as f64 + 0.5) / SPAN_STRIPS as f64 - 0.5) * b);
+                sz += lj * dy;
+                l2 += lj * lj * dy;
+                lh_te += lj * te * dy;
+                lh_le += lj * le * dy;
+            }
+            if sz > 0.0 {
+                (l2 / sz, lh_te / sz, lh_le / sz, sz)
+            } else {
+                let (lw, h_te, h_le) = station(0.0);
+                (lw, h_te, h_le, 0.0)
+            }
+        }
+    };
     let h_o2 = h * edge_fraction(eo2, ep2);
     let h_o4 = h * edge_fraction(eo4, ep4);
     let sx = 0.5 * (h_o2 + h_o4) * bw;
     let sy = 0.5 * (h_te + h_le) * lw;
-    let sz = lw * bw;
     let wetted_surface = shape.cx * sx + shape.cy * sy + shape.cz * sz;
     let total = shape.cx * b * h + shape.cy * l * h + shape.cz * l * b;
     let fraction = if total > 0.0 {
@@ -179,6 +233,38 @@ mod tests {
         // Out of the water: nothing wet.
         let dry = immersion(&shape(), Vector3::new(0.0, 0.0, -1.0), &Matrix3::identity(), &mut depth);
         assert_eq!((dry.fraction, dry.volume_fraction, dry.wetted_surface), (0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn a_heeled_box_with_a_dry_mid_span_wets_its_deeper_end_in_strips() {
+        // Rolled 0.3 rad about x with the mid-span 0.05 m above the surface: the span edge dips
+        // sin(0.3) / 2 = 0.148 m at its deeper end, so (0.148 - 0.05) / 0.296 = 0.33 of the span
+        // is wet over the whole chord. As printed (mid-span chord) the bottom is dry; in strips it
+        // is that wetted fraction of L B, to the strips' resolution.
+        let phi: f64 = 0.3;
+        let rot = crate::physics::rigid_body::rotation_body_to_inertial(phi, 0.0, 0.0);
+        let mut depth = |p: Vector3<f64>| p.z;
+        let origin = Vector3::new(0.0, 0.0, -0.05);
+        let mid = immersion_with(&shape(), origin, &rot, &mut depth, WettedChord::MidSpan);
+        let strips = immersion_with(&shape(), origin, &rot, &mut depth, WettedChord::SpanStrips);
+        // The bottom alone (c_x = c_y = 0): S_w = S_z.
+        let bottom = BoxShape { cx: 0.0, cy: 0.0, ..shape() };
+        let sz_mid = immersion_with(&bottom, origin, &rot, &mut depth, WettedChord::MidSpan).wetted_surface;
+        let sz = immersion_with(&bottom, origin, &rot, &mut depth, WettedChord::SpanStrips).wetted_surface;
+        let wet = (0.5 * phi.sin() - 0.05) / phi.sin();
+        assert!((mid.wetted_span - wet).abs() < 1e-12, "{}", mid.wetted_span);
+        assert_eq!(mid.wetted_length, 0.0);
+        assert_eq!(strips.wetted_length, 2.0);
+        assert_eq!(strips.wetted_span, mid.wetted_span);
+        // Bottom area: the strips whose midpoints are wet (3 of 8 here, 0.375 of L B) against the
+        // exact 0.331; none as printed.
+        assert_eq!(sz_mid, 0.0);
+        assert!((sz - 2.0 * 0.375).abs() < 1e-12, "{sz}");
+        assert!(strips.fraction > mid.fraction + 0.2);
+        // Level in roll, the two readings are the same to the last bit.
+        let a = immersion_with(&shape(), Vector3::new(0.0, 0.0, 0.1), &Matrix3::identity(), &mut depth, WettedChord::MidSpan);
+        let b = immersion_with(&shape(), Vector3::new(0.0, 0.0, 0.1), &Matrix3::identity(), &mut depth, WettedChord::SpanStrips);
+        assert_eq!(a, b);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use super::interface::*;
 use crate::continuous::Solver;
 use crate::numerics::ode::Tolerances;
-use crate::physics::multiphase::BoxShape;
+use crate::physics::multiphase::{BoxShape, WettedChord};
 use crate::physics::rigid_body::RigidBody;
 use crate::physics::waves::{Sea, SeaSettings};
 use crate::physics::STANDARD_GRAVITY;
@@ -127,6 +127,8 @@ pub struct Config {
     pub legs_follow_foils: bool,
     pub foil_tips_up: bool,
     pub leg_load_on_hinge: bool,
+    /// How eq. (32) measures the wetted chord (parameter wetted_chord).
+    pub wetted_chord: WettedChord,
     pub nominal_foil: f64,
     pub nominal_rudder: f64,
     pub sea: Sea,
@@ -200,6 +202,7 @@ impl Config {
             legs_follow_foils: v.boolean(LEGS_FOLLOW_FOILS),
             foil_tips_up: v.boolean(FOIL_TIPS_UP),
             leg_load_on_hinge: v.boolean(LEG_LOAD_ON_HINGE),
+            wetted_chord: if v.integer(WETTED_CHORD) == 1 { WettedChord::SpanStrips } else { WettedChord::MidSpan },
             nominal_foil,
             nominal_rudder,
             sea,

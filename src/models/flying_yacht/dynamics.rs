@@ -14,7 +14,7 @@ use crate::physics::foil::{
 };
 use crate::physics::friction::{ittc57, reynolds};
 use crate::physics::immersion::mixture_density;
-use crate::physics::multiphase::{immersion, mixture_viscosity, Immersion};
+use crate::physics::multiphase::{immersion_with, mixture_viscosity, Immersion};
 use crate::physics::planing::centre_of_pressure_fraction;
 use crate::physics::rigid_body::{euler_angle_rates, rotation_body_to_inertial};
 use nalgebra::{Matrix3, Vector3};
@@ -238,7 +238,7 @@ pub fn derivatives(
         // GA_i = AA_i - AG (eq. 13 at the component's origin).
         let ga = Vector3::from(c.offset) - cfg.cg;
         let origin_earth = pos + body_to_earth * ga;
-        let im = immersion(&Config::shape(c), origin_earth, &(body_to_earth * to_body), &mut depth);
+        let im = immersion_with(&Config::shape(c), origin_earth, &(body_to_earth * to_body), &mut depth, cfg.wetted_chord);
         wetted += im.wetted_surface;
         let rho = mixture_density(im.fraction, cfg.rho_w, cfg.rho_a);
         let mu = mixture_viscosity(im.fraction, cfg.mu_w, cfg.mu_a);

@@ -228,4 +228,6 @@ crate::variables! {
     V_MIN = Variable::real_output("v_min").unit("m/s").display("kn").describe("minimum foiling speed of eq. (41): sqrt(m g / sum_foils 1/2 rho_w c_z L B c_L(delta_max) cos(dihedral))");
     WAVE_ELEVATION = Variable::real_output("wave_elevation").unit("m").describe("wave elevation at the CG's horizontal position, positive up");
     INTERNAL_STEPS = Variable::real_output("internal_steps").unit("1").describe("accepted integrator steps since initialisation");
+    // ---- added after the first release: appended so that no value reference moves -----------
+    WETTED_CHORD = Variable::integer_parameter("wetted_chord", 0).range(0.0, 1.0).describe("how eq. (32) measures the wetted chord of a component whose span is partly under water: 0 along its mid-span chord, as printed (S_z = L_w B_w: a dihedral foil with a dry mid-span has no wetted bottom, whatever its wetted span); 1 where the span is wetted (the bottom cut into 8 spanwise strips, each with its own wetted chord: S_z the wetted bottom area, L_w and the chord's wetted heights the strips' means weighted by their wetted chord)").source("paper 002 eqs. (31)-(33) print S_z = L_w B_w with L_w from EA, EA1 (mid-span) and B_w from EO2, EO4 (the span's ends); reading guide B.4 integrates the displaced volume in strips. The two agree when every chord of the span is alike");
 }
