@@ -9,6 +9,10 @@
 //! - `eig KNS G [key=value ...]`: the closed loop's equilibrium at the calm-water target and the
 //!   eigenvalues of its linearisation (yacht states, appendages and the PID's integrals; the PID
 //!   taken in continuous time).
+//! - `probe KN ZE THETA_DEG PHI_DEG [key=value ...]`: in calm water at that height and attitude,
+//!   each component's immersed fraction, then the steady state there (bow and stern foil
+//!   deflections, a starboard-port difference and the thrust that zero the surge, heave, pitch
+//!   and roll accelerations), if any within delta_max, with its immersed fractions and forces.
 
 use marine_fmus::model::{Log, Model};
 use marine_fmus::models::flying_yacht::config::Config;
@@ -312,6 +316,80 @@ fn eig(kn: f64, g: f64, extra: &[(String, String)]) {
     println!("  fast: {}", fast.join(" "));
 }
 
+fn probe(kn: f64, z: f64, theta_deg: f64, phi_deg: f64, extra: &[(String, String)]) {
+    use marine_fmus::models::flying_yacht::dynamics::Diagnostics;
+    let mut v = Values::from_table(registry::by_identifier("flying_yacht").unwrap().info.variables);
+    set("flying_yacht", &mut v, "speed_start", &format!("{}", kn * KNOT));
+    for (k, val) in extra {
+        set("flying_yacht", &mut v, k, val);
+    }
+    let mut cfg = Config::read(&v).unwrap();
+    cfg.sea = marine_fmus::physics::waves::Sea::calm(10.0);
+    let (theta, phi) = (theta_deg.to_radians(), phi_deg.to_radians());
+    let speed = kn * KNOT;
+    let nominal = cfg.nominal_deflections();
+    let state = |p: &[f64]| -> [f64; N] {
+        let mut x = [0.0; N];
+        x[VEL] = speed * theta.cos();
+        x[VEL + 2] = speed * theta.sin() * phi.cos();
+        x[VEL + 1] = -speed * theta.sin() * phi.sin();
+        x[POS + 2] = z;
+        x[EULER] = phi;
+        x[EULER + 1] = theta;
+        x[DELTA..DELTA + 6].copy_from_slice(&[p[0] + p[2], p[0] - p[2], p[1] + p[2], p[1] - p[2], nominal[4], nominal[5]]);
+        x
+    };
+    let names = ["hull", "leg1", "leg2", "leg3", "leg4", "foil1", "foil2", "foil3", "foil4", "rud1", "rud2"];
+    let show = |label: &str, p: &[f64]| {
+        let x = state(p);
+        let inputs = Inputs { thrust: p[3], delta_max: 12f64.to_radians(), ..Default::default() };
+        let mut dx = [0.0; N];
+        let mut d = Diagnostics::default();
+        derivatives(&cfg, &inputs, 0.0, &x, &mut dx, Some(&mut d));
+        let r = marine_fmus::physics::rigid_body::rotation_body_to_inertial(phi, theta, 0.0);
+        let hf = r * d.hydro_force;
+        println!(
+            "  {label}: immersed {} | hydro up {:.0} N, drag {:.0} N, buoyancy {:.0} N",
+            names.iter().zip(d.immersed.iter()).map(|(n, g)| format!("{n} {g:.3}")).collect::<Vec<_>>().join(" "),
+            -hf.z,
+            -hf.x,
+            d.buoyancy
+        );
+    };
+    println!("{kn} kn, zE {z} m, trim {theta_deg} deg, heel {phi_deg} deg");
+    show("nominal deflections, no thrust", &[nominal[0], nominal[0], 0.0, 0.0]);
+    let mut res = |p: &[f64], out: &mut [f64]| -> Result<(), String> {
+        let x = state(p);
+        let inputs = Inputs { thrust: p[3], delta_max: 12f64.to_radians(), ..Default::default() };
+        let mut dx = [0.0; N];
+        derivatives(&cfg, &inputs, 0.0, &x, &mut dx, None);
+        let r = marine_fmus::physics::rigid_body::rotation_body_to_inertial(phi, theta, 0.0);
+        let a = r * nalgebra::Vector3::new(dx[VEL], dx[VEL + 1], dx[VEL + 2]);
+        out[0] = a.x;
+        out[1] = a.z;
+        out[2] = 10.0 * dx[RATES + 1];
+        out[3] = 10.0 * dx[RATES];
+        Ok(())
+    };
+    let opts = LeastSquaresOptions { max_iterations: 300, tolerance: 1e-9, ..Default::default() };
+    match levenberg_marquardt(&mut res, &[0.05, 0.05, 0.0, 2.0e4], 4, &[0.01, 0.01, 0.01, 1.0e4], &opts) {
+        Ok(sol) => {
+            let p = sol.x.clone();
+            println!(
+                "  steady state (residual {:.1e}): bow {:.2} stern {:.2} deg, starboard-port {:+.2} deg, thrust {:.0} N{}",
+                sol.max_abs_residual,
+                p[0].to_degrees(),
+                p[1].to_degrees(),
+                p[2].to_degrees(),
+                p[3],
+                if sol.max_abs_residual > 1e-6 || p[0].abs() + p[2].abs() > 12f64.to_radians() || p[1].abs() + p[2].abs() > 12f64.to_radians() { "  (NOT a steady state within delta_max)" } else { "" }
+            );
+            show("at it", &p);
+        }
+        Err(e) => println!("  no steady state: {e:?}"),
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let kv: Vec<(String, String)> = args
@@ -350,6 +428,10 @@ fn main() {
             for kn in pos[1].split(',') {
                 eig(kn.parse().unwrap(), g, &kv);
             }
+        }
+        "probe" => {
+            let a: Vec<f64> = pos[1..5].iter().map(|s| s.parse().unwrap()).collect();
+            probe(a[0], a[1], a[2], a[3], &kv);
         }
         other => panic!("unknown command {other}"),
     }
