@@ -110,7 +110,8 @@ def test_the_open_loop_rudders_turn_the_yacht_to_starboard(rough_50kn):
 
 @pytest.mark.xfail(strict=True, reason="paper 002 Fig. 11: G_delta >= 5e3 reaches [5, 0.25, 45 deg, -1.00 m] and damps the "
                    "waves; ours meets the water with its hull: with the CG 1.0 m above the keel (which the calm target "
-                   "needs) the heeled keel at zE = -1.00 m is 0.18 m below the still water, and the hull's drag stops the yacht")
+                   "needs) the heeled keel at zE = -1.00 m is 0.18 m below the still water, and the hull's drag stops the yacht. "
+                   "Neither reading of eq. (32) (wetted_chord 0 or 1) gives a CG that fits both targets (README)")
 def test_the_papers_rough_water_manoeuvre_at_5e3(rough_50kn):
     r = rough_50kn[5e3]
     tail = r["t"] >= 20.0
