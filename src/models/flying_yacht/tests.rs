@@ -350,3 +350,36 @@ fn table1_parameters_set_the_components() {
     assert_eq!((f1.b, f2.b, f1.offset[1], f2.offset[1]), (1.2, 1.2, 1.89, -1.89));
     assert_eq!((f1.dihedral, f2.dihedral), (32f64.to_radians(), -32f64.to_radians()));
 }
+
+/// README, "flying_yacht against paper 002": no CG height fits both the paper's X0 (the hull clear at
+/// -0.75 m, so the CG at most 0.74 m above the keel) and the calm target (-1.20 m, 0.25 deg), with
+/// either reading of eq. (32). At 40 kn the calm target is a steady state within delta_max (the
+/// cruise state of thrust_mode 2) from the CG 0.92 m above the keel as printed (the bow foils'
+/// mid-spans wet) and from 0.78 m with the chord taken where the span is wetted (wetted_chord 1,
+/// the foils' inboard ends wet), never at 0.74 m.
+#[test]
+fn the_calm_target_needs_a_cg_below_the_papers_start() {
+    let cruise = |wetted_chord: i64, hcg: f64| {
+        let v = values(|v| {
+            *v.get_mut(WETTED_CHORD).unwrap() = Value::Integer(wetted_chord as _);
+            v.set_real(HCG, hcg);
+        });
+        cruise_trim(&v, 40.0 * KNOT).is_ok()
+    };
+    assert!(cruise(0, -1.0) && cruise(1, -1.0));
+    assert!(cruise(0, -0.92) && !cruise(0, -0.91));
+    assert!(cruise(1, -0.78) && !cruise(1, -0.77));
+    assert!(!cruise(0, -0.74) && !cruise(1, -0.74));
+    // X0 = [V_min, 0.1 deg, -0.75 m]: the hull clear with the CG 0.74 m above the keel, its flat
+    // bottom wet over a third of its length (gamma 0.17) at 0.75 m.
+    let hull_at_x0 = |hcg: f64| {
+        let v = values(|v| v.set_real(HCG, hcg));
+        let cfg = Config::read(&v).unwrap();
+        let x = initial_state(&cfg, &v, minimum_speed(&cfg, v.real(DELTA_MAX)), 0.1f64.to_radians(), -0.75);
+        let mut d = dynamics::Diagnostics::default();
+        derivatives(&cfg, &Inputs { delta_max: v.real(DELTA_MAX), ..Default::default() }, 0.0, &x, &mut [0.0; N], Some(&mut d));
+        d.immersed[0]
+    };
+    assert_eq!(hull_at_x0(-0.74), 0.0);
+    assert!(hull_at_x0(-0.75) > 0.1, "{}", hull_at_x0(-0.75));
+}
