@@ -354,11 +354,11 @@ fn table1_parameters_set_the_components() {
 /// README, "flying_yacht against paper 002": no CG height fits both the paper's X0 (the hull clear at
 /// -0.75 m, so the CG at most 0.74 m above the keel) and the calm target (-1.20 m, 0.25 deg), with
 /// either reading of eq. (32). At 40 kn the calm target is a steady state within delta_max (the
-/// cruise state of thrust_mode 2) from the CG 0.92 m above the keel as printed (the bow foils'
-/// mid-spans wet) and from 0.78 m with the chord taken where the span is wetted (wetted_chord 1,
-/// the foils' inboard ends wet), never at 0.74 m.
+/// cruise state of thrust_mode 2) with the CG 0.92 m or more above the keel as printed (the bow
+/// foils' mid-spans wet) and 0.78 m or more with the chord taken where the span is wetted
+/// (wetted_chord 1, the foils' inboard ends wet), never at 0.74 m.
 #[test]
-fn the_calm_target_needs_a_cg_below_the_papers_start() {
+fn the_calm_target_needs_a_higher_cg_than_the_papers_start_allows() {
     let cruise = |wetted_chord: i64, hcg: f64| {
         let v = values(|v| {
             *v.get_mut(WETTED_CHORD).unwrap() = Value::Integer(wetted_chord as _);
