@@ -87,11 +87,11 @@ pub const SPAN_STRIPS: usize = 8;
 /// Immersion of a box at `origin` (earth frame, m) with local-to-earth rotation `to_earth`, given
 /// the depth below the local surface of any earth point, eq. (32) read as printed
 /// ([`WettedChord::MidSpan`]).
-pub fn immersion(
+pub fn immersion<D: FnMut(Vector3<f64>) -> f64 + ?Sized>(
     shape: &BoxShape,
     origin: Vector3<f64>,
     to_earth: &Matrix3<f64>,
-    depth: &mut dyn FnMut(Vector3<f64>) -> f64,
+    depth: &mut D,
 ) -> Immersion {
     immersion_with(shape, origin, to_earth, depth, WettedChord::MidSpan)
 }
@@ -106,11 +106,11 @@ pub fn immersion(
 /// the paper: reading guide B.4) is the box integrated in STRIPS_X x STRIPS_Y strips, each wetted
 /// over the immersed part of its thickness; its centroid from the same strips.
 // paper 002 eqs. (29)-(35)
-pub fn immersion_with(
+pub fn immersion_with<D: FnMut(Vector3<f64>) -> f64 + ?Sized>(
     shape: &BoxShape,
     origin: Vector3<f64>,
     to_earth: &Matrix3<f64>,
-    depth: &mut dyn FnMut(Vector3<f64>) -> f64,
+    depth: &mut D,
     chord: WettedChord,
 ) -> Immersion {
     let (l, b, h) = (shape.length, shape.span, shape.height);

@@ -207,83 +207,175 @@ pub fn deflection_acceleration(
     force / (mass * arm)
 }
 
-/// dx/dt at time t (s). Writes the diagnostics when asked.
-pub fn derivatives(
+/// Where a component sits and how it is immersed: what its forces need besides the velocities
+/// (so a Jacobian column in a velocity or a rate reuses it, `super::jacobian`).
+#[derive(Clone, Copy, Debug)]
+pub struct Placement {
+    /// r[delta_phi, delta_alpha, delta_beta] (body to component) and its transpose.
+    r_i: Matrix3<f64>,
+    to_body: Matrix3<f64>,
+    /// GA_i = AA_i - AG (eq. 13 at the component's origin).
+    ga: Vector3<f64>,
+    im: Immersion,
+}
+
+/// What one component adds to the body's force and moment and to the appendages' loads, in the
+/// order `derivatives` adds it.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Contribution {
+    f_hydro: Vector3<f64>,
+    m_hydro: Vector3<f64>,
+    f_b: Vector3<f64>,
+    m_b: Vector3<f64>,
+    /// The propeller's thrust and its moment (rudders only).
+    thrust: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// The hydrodynamic force in the component frame (eq. 8), for the hinge loads.
+    local: Vector3<f64>,
+    buoyancy: f64,
+}
+
+/// The state's rigid-body quantities every component needs.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    vel: Vector3<f64>,
+    omega: Vector3<f64>,
+    pos: Vector3<f64>,
+    body_to_earth: Matrix3<f64>,
+    earth_to_body: Matrix3<f64>,
+    deflections: [f64; 6],
+}
+
+impl Frame {
+    pub fn new(cfg: &Config, inputs: &Inputs, x: &[f64]) -> Frame {
+        let body_to_earth = rotation_body_to_inertial(x[EULER], x[EULER + 1], x[EULER + 2]);
+        Frame {
+            vel: Vector3::new(x[VEL], x[VEL + 1], x[VEL + 2]),
+            omega: Vector3::new(x[RATES], x[RATES + 1], x[RATES + 2]),
+            pos: Vector3::new(x[POS], x[POS + 1], x[POS + 2]),
+            body_to_earth,
+            earth_to_body: body_to_earth.transpose(),
+            deflections: acting_deflections(cfg, inputs.delta_max, x),
+        }
+    }
+}
+
+/// The components whose orientation follows deflection `i` (0..6): foil i and, when the legs
+/// follow the foils, leg i; rudder i.
+pub fn follows_deflection(cfg: &Config, c: &Component, i: usize) -> bool {
+    match c.kind {
+        Kind::Foil(j) | Kind::Rudder(j) => j == i,
+        Kind::Leg(j) => cfg.legs_follow_foils && j == i,
+        Kind::Hull => false,
+    }
+}
+
+/// Component `c`'s orientation, offset and immersion (eqs. 13, 29-35) at time t (s).
+pub fn placement(cfg: &Config, c: &Component, frame: &Frame, t: f64) -> Placement {
+    let r_i = orientation(cfg, c, &frame.deflections);
+    let to_body = r_i.transpose();
+    let ga = Vector3::from(c.offset) - cfg.cg;
+    let origin_earth = frame.pos + frame.body_to_earth * ga;
+    let to_earth = frame.body_to_earth * to_body;
+    let sea = &cfg.sea;
+    // Depth below the local surface (eq. 35); calm water has no elevation to add.
+    let im = if sea.is_calm() {
+        immersion_with(&Config::shape(c), origin_earth, &to_earth, &mut |p: Vector3<f64>| p.z, cfg.wetted_chord)
+    } else {
+        immersion_with(
+            &Config::shape(c),
+            origin_earth,
+            &to_earth,
+            &mut |p: Vector3<f64>| p.z + sea.elevation(p.x, p.y, t),
+            cfg.wetted_chord,
+        )
+    };
+    Placement { r_i, to_body, ga, im }
+}
+
+/// Component `c`'s hydrodynamic force (eqs. 7-8, 12, 21-27), buoyancy (3, 6) and thrust (4), placed
+/// by `pl`, at time t (s).
+pub fn contribution(cfg: &Config, inputs: &Inputs, c: &Component, frame: &Frame, pl: &Placement, t: f64) -> Contribution {
+    let (vel, omega, pos) = (frame.vel, frame.omega, frame.pos);
+    let (body_to_earth, earth_to_body) = (&frame.body_to_earth, &frame.earth_to_body);
+    let (r_i, to_body, ga, im) = (&pl.r_i, &pl.to_body, pl.ga, &pl.im);
+    let rho = mixture_density(im.fraction, cfg.rho_w, cfg.rho_a);
+    let mu = mixture_viscosity(im.fraction, cfg.mu_w, cfg.mu_a);
+    // Application point AF_i = [c_p L_w, 0, z_F] (eqs. 13, 27).
+    let gf_guess = ga + to_body * Vector3::new(0.5 * c.l, 0.0, -cfg.zf_fraction * c.h);
+    let v_guess = r_i * (vel + omega.cross(&gf_guess));
+    let cp = centre_of_pressure(v_guess.x, cfg.g, im);
+    let af = Vector3::new(cp * im.wetted_length, 0.0, -cfg.zf_fraction * c.h);
+    let gf = ga + to_body * af;
+    let ef = pos + body_to_earth * gf;
+    // Point velocity relative to the water, wave orbital velocity and current (eq. 12).
+    let water = cfg.sea.kinematics(ef.x, ef.y, ef.z, t).velocity + inputs.current;
+    let u_local = r_i * (vel + omega.cross(&gf) - earth_to_body * water);
+    // Hydrodynamic force in the component frame (eq. 8), then body axes (eq. 7).
+    let local = friction_force(c, rho, mu, u_local)
+        + form_drag_force(c, rho, u_local)
+        + lift_side_induced_force(c, cfg.xi(c), cfg.alpha_stall, rho, u_local);
+    let f_hydro = to_body * local;
+    // Buoyancy of the displaced volume at its centroid (eqs. 3, 6).
+    let volume = c.cb * c.l * c.b * c.h * im.volume_fraction;
+    let f_b = buoyancy_force(earth_to_body, cfg.rho_w, cfg.g, volume);
+    // Thrust at the rudders' origins (eqs. 3-4).
+    let thrust = matches!(c.kind, Kind::Rudder(_)).then(|| {
+        let f_t = thrust_force(r_i, 0.5 * inputs.thrust);
+        (f_t, ga.cross(&f_t))
+    });
+    Contribution {
+        f_hydro,
+        m_hydro: gf.cross(&f_hydro),
+        f_b,
+        m_b: (ga + to_body * im.centroid).cross(&f_b),
+        thrust,
+        local,
+        buoyancy: cfg.rho_w * cfg.g * volume,
+    }
+}
+
+/// dx/dt from the components' contributions (in `cfg.components`' order) and placements.
+/// Writes the diagnostics when asked.
+pub fn assemble(
     cfg: &Config,
     inputs: &Inputs,
     t: f64,
     x: &[f64],
+    frame: &Frame,
+    placements: &[Placement],
+    parts: &[Contribution],
     dx: &mut [f64],
-    mut diag: Option<&mut Diagnostics>,
+    diag: Option<&mut Diagnostics>,
 ) {
-    let vel = Vector3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
-    let omega = Vector3::new(x[RATES], x[RATES + 1], x[RATES + 2]);
-    let pos = Vector3::new(x[POS], x[POS + 1], x[POS + 2]);
-    let (phi, theta, psi) = (x[EULER], x[EULER + 1], x[EULER + 2]);
-    let body_to_earth = rotation_body_to_inertial(phi, theta, psi);
-    let earth_to_body = body_to_earth.transpose();
-    let deflections = acting_deflections(cfg, inputs.delta_max, x);
-    let sea = &cfg.sea;
-    let mut depth = |p: Vector3<f64>| p.z + sea.elevation(p.x, p.y, t);
-
-    let mut force = weight_force(&earth_to_body, cfg.mass, cfg.g);
+    let (vel, omega, pos) = (frame.vel, frame.omega, frame.pos);
+    let mut force = weight_force(&frame.earth_to_body, cfg.mass, cfg.g);
     let mut moment = Vector3::zeros();
     let mut hydro_total = Vector3::zeros();
     let mut buoyancy_total = 0.0;
     let mut wetted = 0.0;
     let mut loads = [0.0; 6];
-    for (k, c) in cfg.components.iter().enumerate() {
-        let r_i = orientation(cfg, c, &deflections);
-        let to_body = r_i.transpose();
-        // GA_i = AA_i - AG (eq. 13 at the component's origin).
-        let ga = Vector3::from(c.offset) - cfg.cg;
-        let origin_earth = pos + body_to_earth * ga;
-        let im = immersion_with(&Config::shape(c), origin_earth, &(body_to_earth * to_body), &mut depth, cfg.wetted_chord);
-        wetted += im.wetted_surface;
-        let rho = mixture_density(im.fraction, cfg.rho_w, cfg.rho_a);
-        let mu = mixture_viscosity(im.fraction, cfg.mu_w, cfg.mu_a);
-        // Application point AF_i = [c_p L_w, 0, z_F] (eqs. 13, 27).
-        let gf_guess = ga + to_body * Vector3::new(0.5 * c.l, 0.0, -cfg.zf_fraction * c.h);
-        let v_guess = r_i * (vel + omega.cross(&gf_guess));
-        let cp = centre_of_pressure(v_guess.x, cfg.g, &im);
-        let af = Vector3::new(cp * im.wetted_length, 0.0, -cfg.zf_fraction * c.h);
-        let gf = ga + to_body * af;
-        let ef = pos + body_to_earth * gf;
-        // Point velocity relative to the water, wave orbital velocity and current (eq. 12).
-        let water = sea.kinematics(ef.x, ef.y, ef.z, t).velocity + inputs.current;
-        let u_local = r_i * (vel + omega.cross(&gf) - earth_to_body * water);
-        // Hydrodynamic force in the component frame (eq. 8), then body axes (eq. 7).
-        let local = friction_force(c, rho, mu, u_local)
-            + form_drag_force(c, rho, u_local)
-            + lift_side_induced_force(c, cfg.xi(c), cfg.alpha_stall, rho, u_local);
-        let f_hydro = to_body * local;
-        hydro_total += f_hydro;
-        force += f_hydro;
-        moment += gf.cross(&f_hydro);
-        // Buoyancy of the displaced volume at its centroid (eqs. 3, 6).
-        let volume = c.cb * c.l * c.b * c.h * im.volume_fraction;
-        let f_b = buoyancy_force(&earth_to_body, cfg.rho_w, cfg.g, volume);
-        buoyancy_total += cfg.rho_w * cfg.g * volume;
-        force += f_b;
-        moment += (ga + to_body * im.centroid).cross(&f_b);
-        // Thrust at the rudders' origins (eqs. 3-4); the appendages' loads for eq. (44): each
-        // appendage's own force (eq. 8) at its AF_i, the hinge moment about the leading edge over
-        // the arm, +Z for a foil (pitch nose up) and -Y for a rudder (yaw nose to starboard), both
-        // pushing the surface towards the flow. A leg's force is not in eq. (44) (its load vector
-        // is [Z_foil1..4, Y_rud1,2]) unless leg_load_on_hinge.
+    for ((c, pl), part) in cfg.components.iter().zip(placements).zip(parts) {
+        wetted += pl.im.wetted_surface;
+        hydro_total += part.f_hydro;
+        force += part.f_hydro;
+        moment += part.m_hydro;
+        buoyancy_total += part.buoyancy;
+        force += part.f_b;
+        moment += part.m_b;
+        // The appendages' loads for eq. (44): each appendage's own force (eq. 8) at its AF_i, the
+        // hinge moment about the leading edge over the arm, +Z for a foil (pitch nose up) and -Y
+        // for a rudder (yaw nose to starboard), both pushing the surface towards the flow. A leg's
+        // force is not in eq. (44) (its load vector is [Z_foil1..4, Y_rud1,2]) unless
+        // leg_load_on_hinge.
         match c.kind {
-            Kind::Foil(i) => loads[i] += local.z,
-            Kind::Leg(i) if cfg.legs_follow_foils && cfg.leg_load_on_hinge => loads[i] += local.z,
-            Kind::Rudder(i) => {
-                loads[i] = -local.y;
-                let f_t = thrust_force(&r_i, 0.5 * inputs.thrust);
-                force += f_t;
-                moment += ga.cross(&f_t);
-            }
+            Kind::Foil(i) => loads[i] += part.local.z,
+            Kind::Leg(i) if cfg.legs_follow_foils && cfg.leg_load_on_hinge => loads[i] += part.local.z,
+            Kind::Rudder(i) => loads[i] = -part.local.y,
             _ => {}
         }
-        if let Some(d) = diag.as_deref_mut() {
-            d.immersed[k] = im.fraction;
+        if let Some((f_t, m_t)) = part.thrust {
+            force += f_t;
+            moment += m_t;
         }
     }
     let acc = cfg.body.translational_acceleration(force, vel, omega);
@@ -291,8 +383,8 @@ pub fn derivatives(
     dx[VEL..VEL + 3].copy_from_slice(acc.as_slice());
     dx[RATES..RATES + 3].copy_from_slice(ang.as_slice());
     // Kinematics (15)-(16), (20).
-    dx[POS..POS + 3].copy_from_slice((body_to_earth * vel).as_slice());
-    dx[EULER..EULER + 3].copy_from_slice(euler_angle_rates(phi, theta, omega).as_slice());
+    dx[POS..POS + 3].copy_from_slice((frame.body_to_earth * vel).as_slice());
+    dx[EULER..EULER + 3].copy_from_slice(euler_angle_rates(x[EULER], x[EULER + 1], omega).as_slice());
     // Appendages (44).
     for i in 0..6 {
         let (delta, rate) = (x[DELTA + i], x[DELTA_RATE + i]);
@@ -308,10 +400,22 @@ pub fn derivatives(
         dx[DELTA_RATE + i] = deflection_acceleration(cfg, inputs.delta_max, mass, arm, delta, rate, inputs.control[i], loads[i]);
     }
     if let Some(d) = diag {
+        for (k, pl) in placements.iter().enumerate() {
+            d.immersed[k] = pl.im.fraction;
+        }
         d.wetted_surface = wetted;
         d.hydro_force = hydro_total;
         d.buoyancy = buoyancy_total;
-        d.deflections = deflections;
-        d.elevation = sea.elevation(pos.x, pos.y, t);
+        d.deflections = frame.deflections;
+        d.elevation = cfg.sea.elevation(pos.x, pos.y, t);
     }
+}
+
+/// dx/dt at time t (s). Writes the diagnostics when asked.
+pub fn derivatives(cfg: &Config, inputs: &Inputs, t: f64, x: &[f64], dx: &mut [f64], diag: Option<&mut Diagnostics>) {
+    let frame = Frame::new(cfg, inputs, x);
+    let placements: [Placement; 11] = std::array::from_fn(|k| placement(cfg, &cfg.components[k], &frame, t));
+    let parts: [Contribution; 11] =
+        std::array::from_fn(|k| contribution(cfg, inputs, &cfg.components[k], &frame, &placements[k], t));
+    assemble(cfg, inputs, t, x, &frame, &placements, &parts, dx, diag);
 }

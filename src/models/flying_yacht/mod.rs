@@ -14,7 +14,10 @@ use crate::numerics::linalg::{levenberg_marquardt, LeastSquaresOptions};
 use crate::physics::foil::finite_aspect_lift_coefficient;
 use crate::variables::{Value, Values};
 use config::{Config, Kind};
-use dynamics::{derivatives, Diagnostics, Inputs, DELTA, DELTA_RATE, EULER, N, POS, RATES, VEL};
+use dynamics::{
+    assemble, contribution, derivatives, placement, Contribution, Diagnostics, Frame, Inputs, Placement, DELTA, DELTA_RATE, EULER, N,
+    POS, RATES, VEL,
+};
 use nalgebra::DMatrix;
 use interface::*;
 use nalgebra::Vector3;
@@ -201,37 +204,94 @@ pub fn cruise_trim(v: &Values, speed: f64) -> Result<(f64, f64, f64, f64), Strin
     Ok((p[0], p[1], p[2], res.max_abs_residual))
 }
 
-/// The derivatives, refused beyond the model's pitch range.
-fn checked_derivatives(cfg: &Config, inputs: &Inputs, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+/// The model's pitch range: refused beyond it.
+fn check_pitch(x: &[f64]) -> Result<(), String> {
     if x[EULER + 1].abs() > 1.4 {
         return Err(format!("pitch {:.1} deg: beyond the model's range", x[EULER + 1].to_degrees()));
     }
+    Ok(())
+}
+
+/// The derivatives, refused beyond the model's pitch range.
+fn checked_derivatives(cfg: &Config, inputs: &Inputs, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+    check_pitch(x)?;
     derivatives(cfg, inputs, t, x, dx, None);
     Ok(())
 }
 
+/// The derivatives at `xp`, which differs from the state of `placements` and `parts` in state `j`
+/// alone: what does not depend on x_j is taken from them. A velocity or rate moves no component
+/// (the immersion is kept, the forces are computed anew); a deflection moves only the components
+/// that follow it. The contributions are summed in the same order as `derivatives` sums them, so
+/// the result is the same to the last bit.
+fn perturbed_derivatives(
+    cfg: &Config,
+    inputs: &Inputs,
+    t: f64,
+    xp: &[f64],
+    j: usize,
+    placements: &[Placement; 11],
+    parts: &[Contribution; 11],
+    fp: &mut [f64],
+) -> Result<(), String> {
+    check_pitch(xp)?;
+    let frame = Frame::new(cfg, inputs, xp);
+    let c = &cfg.components;
+    // In calm water the immersion depends on the earth z alone: not on x, y or psi (the earth z
+    // row of the body-to-earth rotation has no psi in it).
+    let keeps_placements = (VEL..RATES + 3).contains(&j) || (cfg.sea.is_calm() && [POS, POS + 1, EULER + 2].contains(&j));
+    if keeps_placements {
+        let moved: [Contribution; 11] = std::array::from_fn(|k| contribution(cfg, inputs, &c[k], &frame, &placements[k], t));
+        assemble(cfg, inputs, t, xp, &frame, placements, &moved, fp, None);
+    } else if (DELTA..DELTA + 6).contains(&j) {
+        let (mut pls, mut moved) = (*placements, *parts);
+        for k in (0..c.len()).filter(|&k| !cfg.locked && dynamics::follows_deflection(cfg, &c[k], j - DELTA)) {
+            pls[k] = placement(cfg, &c[k], &frame, t);
+            moved[k] = contribution(cfg, inputs, &c[k], &frame, &pls[k], t);
+        }
+        assemble(cfg, inputs, t, xp, &frame, &pls, &moved, fp, None);
+    } else {
+        derivatives(cfg, inputs, t, xp, fp, None);
+    }
+    Ok(())
+}
+
 /// df/dx for the stiff solver. In closed form: the deflection-rate columns (eq. 44 is linear in the
-/// rate, which enters nothing else: d delta'/d delta' = 1, d delta''/d delta' = -c/m) and, in calm
-/// water without current, the x, y and psi columns (only the position kinematics (16) depend on
-/// them: d(r^T V)/d psi = (-(r^T V)_y, (r^T V)_x, 0)). The other columns by a forward difference
-/// as the integrator takes it (step sqrt(eps) max(|x_j|, nominal_j), backward if not finite):
-/// 15 or 18 evaluations of the derivatives instead of 24.
+/// rate, which enters nothing else: d delta'/d delta' = 1, d delta''/d delta' = -c/m), in calm
+/// water the x and y columns (zero: with no wave nothing depends on them, a uniform current
+/// included) and, in calm water without current, the psi column (only the position kinematics (16)
+/// depend on it: d(r^T V)/d psi = (-(r^T V)_y, (r^T V)_x, 0)). The other columns by a forward
+/// difference as the integrator takes it (step sqrt(eps) max(|x_j|, nominal_j), backward if not
+/// finite): 15 or 16 evaluations of the derivatives in calm water, 18 in waves, instead of 24; of
+/// these the six in a velocity or rate (and psi, in calm water) keep every component's immersion
+/// and the six in a deflection recompute only the components that turn with it
+/// (`perturbed_derivatives`: the same numbers as full evaluations, to the last bit).
 pub fn jacobian(cfg: &Config, inputs: &Inputs, t: f64, x: &[f64], jac: &mut DMatrix<f64>) -> Result<(), String> {
     use crate::numerics::ode::SQRT_EPS;
     let scales = dynamics::nominal_scales();
+    check_pitch(x)?;
+    let frame = Frame::new(cfg, inputs, x);
+    let placements: [Placement; 11] = std::array::from_fn(|k| placement(cfg, &cfg.components[k], &frame, t));
+    let parts: [Contribution; 11] =
+        std::array::from_fn(|k| contribution(cfg, inputs, &cfg.components[k], &frame, &placements[k], t));
     let mut f0 = [0.0; N];
-    checked_derivatives(cfg, inputs, t, x, &mut f0)?;
-    let level = cfg.sea.is_calm() && inputs.current == Vector3::zeros();
-    let closed_form = |j: usize| (DELTA_RATE..DELTA_RATE + 6).contains(&j) || (level && [POS, POS + 1, EULER + 2].contains(&j));
+    assemble(cfg, inputs, t, x, &frame, &placements, &parts, &mut f0, None);
+    let calm = cfg.sea.is_calm();
+    let level = calm && inputs.current == Vector3::zeros();
+    let closed_form = |j: usize| {
+        (DELTA_RATE..DELTA_RATE + 6).contains(&j) || (calm && [POS, POS + 1].contains(&j)) || (level && j == EULER + 2)
+    };
     jac.fill(0.0);
-    let mut xp = x.to_vec();
+    let mut xp = [0.0; N];
+    xp.copy_from_slice(x);
     let mut fp = [0.0; N];
     for j in (0..N).filter(|&j| !closed_form(j)) {
         let mut column = None;
         for sign in [1.0, -1.0] {
             let h = (x[j] + sign * SQRT_EPS * x[j].abs().max(scales[j])) - x[j];
             xp[j] = x[j] + h;
-            let finite = checked_derivatives(cfg, inputs, t, &xp, &mut fp).is_ok() && fp.iter().all(|f| f.is_finite());
+            let finite = perturbed_derivatives(cfg, inputs, t, &xp, j, &placements, &parts, &mut fp).is_ok()
+                && fp.iter().all(|f| f.is_finite());
             xp[j] = x[j];
             if finite {
                 column = Some(h);

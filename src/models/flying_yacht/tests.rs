@@ -320,6 +320,62 @@ fn the_jacobian_matches_finite_differences() {
     }
 }
 
+/// The Jacobian's difference columns, which reuse the immersion (velocities, rates, and x, y, psi
+/// in calm water) or recompute only the components that turn with a deflection, equal the plain
+/// difference of two full evaluations with the same step to the last bit; so do the calm-water x
+/// and y columns set to zero. In calm water with and without current, in a wave, appendages free
+/// and locked, legs turning with their foils or not, deflections moved apart and one beyond the
+/// end stop. Rejects a reuse that misses a dependence (e.g. a leg left out of its foil's column).
+#[test]
+fn the_jacobians_partial_evaluations_equal_full_ones_to_the_bit() {
+    use crate::numerics::ode::SQRT_EPS;
+    let cases = [(0.0, 0, false, true), (0.7, 0, false, true), (0.3, 1, false, true), (0.0, 0, true, true), (0.0, 1, false, false)];
+    for (current, wave, locked, legs) in cases {
+        let (m, mut v) = trimmed(40.0, |v| {
+            v.set_real(CURRENT_X, current);
+            v.set_real(CURRENT_Y, -0.5 * current);
+            v.set_boolean(LOCK_APPENDAGES, locked);
+            v.set_boolean(LEGS_FOLLOW_FOILS, legs);
+            *v.get_mut(WAVE_MODEL).unwrap() = Value::Integer(wave);
+        });
+        for (i, f) in [F_FOIL1, F_FOIL2, F_FOIL3, F_FOIL4, F_RUD1, F_RUD2].into_iter().enumerate() {
+            v.set_real(f, 1.0e4 * (i as f64 - 2.5));
+        }
+        let mut model = FlyingYacht::default();
+        model.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
+        let mut x = m.state().unwrap().to_vec();
+        x[EULER + 2] = 0.3;
+        x[EULER] = 0.02;
+        for i in 0..6 {
+            x[DELTA + i] = 0.01 * (i as f64 - 2.0);
+            x[DELTA_RATE + i] = 0.01 * i as f64;
+        }
+        x[DELTA + 5] = 0.25; // beyond delta_max: the end stop and the clip act
+        let t = 1.3;
+        let mut jac = DMatrix::zeros(N, N);
+        model.jacobian(&v, t, &x, &mut jac).unwrap().unwrap();
+        let mut f0 = [0.0; N];
+        model.derivatives(&v, t, &x, &mut f0).unwrap();
+        let level = wave == 0 && current == 0.0;
+        let scales = dynamics::nominal_scales();
+        for j in (0..N).filter(|&j| !(DELTA_RATE..DELTA_RATE + 6).contains(&j) && !(level && j == EULER + 2)) {
+            let h = (x[j] + SQRT_EPS * x[j].abs().max(scales[j])) - x[j];
+            let mut xp = x.clone();
+            xp[j] += h;
+            let mut fp = [0.0; N];
+            model.derivatives(&v, t, &xp, &mut fp).unwrap();
+            for i in 0..N {
+                let full = (fp[i] - f0[i]) / h;
+                assert!(
+                    jac[(i, j)].to_bits() == full.to_bits(),
+                    "current {current} wave {wave} locked {locked} legs {legs}: J[{i}][{j}] {} against {full}",
+                    jac[(i, j)]
+                );
+            }
+        }
+    }
+}
+
 /// Each Table 1 column's fifteen parameters follow its `l_*` one in the order `table1_column`
 /// reads them.
 #[test]
