@@ -12,7 +12,8 @@
 //! (Dormand-Prince 5(4) at rtol = atol = 1e-10, checked against ROS34PW2 at 1e-9) of z_e (m), theta,
 //! phi (rad), speed (m/s) and the six deflections (rad).
 //! `methods=0,2,3` and `tols=1e-4:1e-6,1e-5:1e-7` pick the rows (each method at each setting), or
-//! `runs=2:1e-4:1e-6,3:1e-3:1e-5` (method:rtol:atol each); `h=SECONDS` the communication step
+//! `runs=2:1e-4:1e-6,3:1e-3:1e-5` (method:rtol:atol each); `check=0` skips the check of the
+//! reference; `h=SECONDS` the communication step
 //! (default 0.0025, the paper's).
 
 use marine_fmus::model::{Log, Model};
@@ -79,7 +80,11 @@ struct Case {
 /// One closed loop; the compared outputs at every communication point, the CPU time, the steps.
 fn run(case: &Case, h: f64, solver: &[(&str, Value)]) -> (Vec<[f64; 10]>, f64, f64) {
     let deg = std::f64::consts::PI / 180.0;
-    let target = if case.rough { [5.0 * deg, 0.25 * deg, 45.0 * deg, -1.00] } else { [0.0, 0.25 * deg, 0.0, -1.20] };
+    let target = if case.rough {
+        [5.0 * deg, 0.25 * deg, 45.0 * deg, -1.00]
+    } else {
+        [0.0, 0.25 * deg, 0.0, -1.20]
+    };
     let mut yp: Vec<(&str, Value)> = vec![
         ("speed_start", Value::Real(case.kn * KNOT)),
         ("theta_start", Value::Real(0.1 * deg)),
@@ -107,11 +112,20 @@ fn run(case: &Case, h: f64, solver: &[(&str, Value)]) -> (Vec<[f64; 10]>, f64, f
     yp.extend(solver.iter().cloned());
     let (mut yacht, mut yv) = start("flying_yacht", &yp);
     let (mut pid, mut pv) = start("yacht_pid", &[("g_delta", Value::Real(case.g))]);
-    for (name, value) in ["phi_desired", "theta_desired", "psi_desired", "z_e_desired"].iter().zip(target) {
+    for (name, value) in ["phi_desired", "theta_desired", "psi_desired", "z_e_desired"]
+        .iter()
+        .zip(target)
+    {
         pv.set_real(vr("yacht_pid", name), value);
     }
-    let measured: Vec<(u32, u32)> = MEASURED.iter().map(|m| (vr("flying_yacht", m), vr("yacht_pid", m))).collect();
-    let forces: Vec<(u32, u32)> = FORCES.iter().map(|f| (vr("yacht_pid", f), vr("flying_yacht", f))).collect();
+    let measured: Vec<(u32, u32)> = MEASURED
+        .iter()
+        .map(|m| (vr("flying_yacht", m), vr("yacht_pid", m)))
+        .collect();
+    let forces: Vec<(u32, u32)> = FORCES
+        .iter()
+        .map(|f| (vr("yacht_pid", f), vr("flying_yacht", f)))
+        .collect();
     let compared: Vec<u32> = COMPARED.iter().map(|c| vr("flying_yacht", c)).collect();
     let n = (case.t_end / h).round() as usize;
     let mut log = Log::default();
@@ -152,12 +166,19 @@ fn errors(a: &[[f64; 10]], b: &[[f64; 10]]) -> [f64; 5] {
 }
 
 fn solver(method: i32, rtol: f64, atol: f64) -> Vec<(&'static str, Value)> {
-    vec![("integrator", Value::Integer(method)), ("rtol", Value::Real(rtol)), ("atol", Value::Real(atol))]
+    vec![
+        ("integrator", Value::Integer(method)),
+        ("rtol", Value::Real(rtol)),
+        ("atol", Value::Real(atol)),
+    ]
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let kv = |key: &str| args.iter().find_map(|a| a.strip_prefix(&format!("{key}=")).map(str::to_string));
+    let kv = |key: &str| {
+        args.iter()
+            .find_map(|a| a.strip_prefix(&format!("{key}=")).map(str::to_string))
+    };
     let rough_t: f64 = kv("rough_t").map_or(10.0, |s| s.parse().unwrap());
     let repeat: usize = kv("repeat").map_or(3, |s| s.parse().unwrap());
     let methods: Vec<i32> = kv("methods").map_or(vec![0, 2, 3], |s| s.split(',').map(|m| m.parse().unwrap()).collect());
@@ -178,23 +199,47 @@ fn main() {
                 (p[0].parse().unwrap(), p[1].parse().unwrap(), p[2].parse().unwrap())
             })
             .collect(),
-        None => methods.iter().flat_map(|&m| tols.iter().map(move |&(r, a)| (m, r, a))).collect(),
+        None => methods
+            .iter()
+            .flat_map(|&m| tols.iter().map(move |&(r, a)| (m, r, a)))
+            .collect(),
     };
     let all = [
-        Case { name: "calm5e3", kn: 40.0, g: 5e3, rough: false, t_end: 25.0 },
-        Case { name: "calm5e4", kn: 40.0, g: 5e4, rough: false, t_end: 25.0 },
-        Case { name: "rough", kn: 50.0, g: 5e4, rough: true, t_end: rough_t },
+        Case {
+            name: "calm5e3",
+            kn: 40.0,
+            g: 5e3,
+            rough: false,
+            t_end: 25.0,
+        },
+        Case {
+            name: "calm5e4",
+            kn: 40.0,
+            g: 5e4,
+            rough: false,
+            t_end: 25.0,
+        },
+        Case {
+            name: "rough",
+            kn: 50.0,
+            g: 5e4,
+            rough: true,
+            t_end: rough_t,
+        },
     ];
     let chosen: Vec<&str> = args.iter().filter(|a| !a.contains('=')).map(String::as_str).collect();
     let names = marine_fmus::numerics::ode::METHODS;
     for case in all.iter().filter(|c| chosen.is_empty() || chosen.contains(&c.name)) {
         let (reference, ref_s, ref_steps) = run(case, h, &solver(1, 1e-10, 1e-10));
-        let (check, check_s, check_steps) = run(case, h, &solver(3, 1e-9, 1e-9));
-        let e = errors(&check, &reference);
-        println!(
-            "{} ({} kn, G_delta {:.0e}, {} s, communication step {h} s): reference DormandPrince45 at 1e-10 {:.1} s CPU, {} steps; ROS34PW2 at 1e-9 {:.1} s, {} steps, from it: zE {:.1e} m, theta {:.1e}, phi {:.1e}, speed {:.1e} m/s, deflections {:.1e} rad",
-            case.name, case.kn, case.g, case.t_end, ref_s, ref_steps, check_s, check_steps, e[0], e[1], e[2], e[3], e[4]
+        println!("{} ({} kn, G_delta {:.0e}, {} s, communication step {h} s): reference DormandPrince45 at 1e-10 {ref_s:.1} s CPU, {ref_steps} steps", case.name, case.kn, case.g, case.t_end);
+        if kv("check").as_deref() != Some("0") {
+            let (check, check_s, check_steps) = run(case, h, &solver(3, 1e-9, 1e-9));
+            let e = errors(&check, &reference);
+            println!(
+            "  check: ROS34PW2 at 1e-9 {:.1} s, {} steps, from the reference: zE {:.1e} m, theta {:.1e}, phi {:.1e}, speed {:.1e} m/s, deflections {:.1e} rad",
+            check_s, check_steps, e[0], e[1], e[2], e[3], e[4]
         );
+        }
         println!(
             "  {:<40} {:>6} {:>6} {:>8} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9}",
             "integrator", "rtol", "atol", "cpu s", "steps", "zE m", "theta", "phi", "speed", "delta"

@@ -7,7 +7,11 @@
 //!
 //! ```sh
 //! cargo run --release --example soak -- [--hours 24] [--threads 3] [--seed 1] [--model ID]...
+//!     [--integer NAME=VALUE]... [--real NAME=VALUE]...
 //! ```
+//!
+//! `--integer` and `--real` set a parameter of that name before initialisation, in every FMU that
+//! has it (e.g. `--integer integrator=3`).
 //!
 //! Inputs without a declared range walk within start +- 10 max(|start|, 1) (yacht_pid's
 //! measurements, ocean's query point). Integer and Boolean inputs keep their start values. The step
@@ -69,10 +73,21 @@ fn normal(rng: &mut SplitMix64) -> f64 {
 }
 
 /// One instance's run; returns the hash of every Real it read. `done` counts communication steps.
-fn run(model: usize, seed: u64, steps: u64, h: f64, done: &AtomicU64) -> Result<u64, String> {
+fn run(model: usize, seed: u64, steps: u64, h: f64, sets: &[(String, f64)], done: &AtomicU64) -> Result<u64, String> {
     let id = MODELS[model].info.identifier;
     // loggingOn: a discarded step's message reaches the logger and the report.
     let inst = fmi_calls::instantiate_logging(model, true);
+    let variables = MODELS[model].info.variables;
+    for (name, value) in sets {
+        let Some(vr) = variables.iter().position(|v| &v.name == name) else { continue };
+        let vr = vr as u32;
+        let s = match variables[vr as usize].var_type() {
+            VarType::Integer => fmi2SetInteger(inst.c, &vr, 1, &(*value as i32)),
+            VarType::Real => fmi2SetReal(inst.c, &vr, 1, value),
+            other => panic!("{name}: --integer / --real for a {other:?} variable"),
+        };
+        assert_eq!(s, 0, "{id}: setting {name} = {value}");
+    }
     fmi_calls::init(&inst);
     let mut rng = SplitMix64::new(seed);
     let mut walk = walks(model);
@@ -138,6 +153,15 @@ fn main() {
     let hours: f64 = opt("--hours").map_or(24.0, |v| v.parse().expect("--hours"));
     let threads: usize = opt("--threads").map_or(3, |v| v.parse().expect("--threads"));
     let seed: u64 = opt("--seed").map_or(1, |v| v.parse().expect("--seed"));
+    let sets: Vec<(String, f64)> = args
+        .windows(2)
+        .filter(|w| w[0] == "--integer" || w[0] == "--real")
+        .map(|w| {
+            let (name, value) = w[1].split_once('=').expect("--integer / --real NAME=VALUE");
+            (name.to_string(), value.parse().expect("a number"))
+        })
+        .collect();
+    let sets = Arc::new(sets);
     let chosen: Vec<String> = args
         .windows(2)
         .filter(|w| w[0] == "--model")
@@ -156,9 +180,9 @@ fn main() {
         // Threads 0 and 1 share a seed (the determinism check); the others have their own.
         let handles: Vec<_> = (0..threads)
             .map(|i| {
-                let done = done.clone();
+                let (done, sets) = (done.clone(), sets.clone());
                 let s = seed * 1000 + i.saturating_sub(1) as u64;
-                std::thread::spawn(move || (s, run(model, s, steps, h, &done)))
+                std::thread::spawn(move || (s, run(model, s, steps, h, &sets, &done)))
             })
             .collect();
         let total = steps * threads as u64;
