@@ -5,7 +5,9 @@
 //!
 //! Cases: `calm5e3`, `calm5e4` (25 s at 40 kn from the open-loop steady state, target [0, 0.25 deg,
 //! 0, -1.20 m], the target's thrust) and `rough` (50 kn in the paper's wave, target [5 deg, 0.25 deg,
-//! 45 deg, -1.00 m], G_delta 5e4, the open-loop thrust; `rough_t=SECONDS`, default 10). Per case and
+//! 45 deg, -1.00 m], G_delta 5e4, the open-loop thrust; `rough_t=SECONDS`, default 10); and, only
+//! when named, `reference` (tests/reference.rs's scenario: open loop in the wave at 40 kn, prescribed
+//! control forces, 3 s; run with `h=0.01` as there). Per case and
 //! integrator / tolerance setting: the stepping CPU time of the whole loop (this thread; the best of
 //! `repeat=N` runs, default 3), the yacht's internal steps (its `internal_steps` output) and the
 //! largest deviation over all communication points from a tight reference
@@ -75,6 +77,9 @@ struct Case {
     g: f64,
     rough: bool,
     t_end: f64,
+    /// tests/reference.rs's scenario instead of the closed loop: 40 kn from the open-loop steady
+    /// state in the paper's wave, prescribed control forces, 0.01 s steps.
+    prescribed: bool,
 }
 
 /// One closed loop; the compared outputs at every communication point, the CPU time, the steps.
@@ -109,6 +114,14 @@ fn run(case: &Case, h: f64, solver: &[(&str, Value)]) -> (Vec<[f64; 10]>, f64, f
             ("cruise_z_e", Value::Real(target[3])),
         ]);
     }
+    if case.prescribed {
+        yp = vec![
+            ("speed_start", Value::Real(40.0 * KNOT)),
+            ("start_trimmed", Value::Boolean(true)),
+            ("wave_model", Value::Integer(1)),
+            ("wave_direction", Value::Real(std::f64::consts::PI)),
+        ];
+    }
     yp.extend(solver.iter().cloned());
     let (mut yacht, mut yv) = start("flying_yacht", &yp);
     let (mut pid, mut pv) = start("yacht_pid", &[("g_delta", Value::Real(case.g))]);
@@ -139,6 +152,13 @@ fn run(case: &Case, h: f64, solver: &[(&str, Value)]) -> (Vec<[f64; 10]>, f64, f
         pid.evaluate(&mut pv, t).unwrap();
         for &(p, y) in &forces {
             yv.set_real(y, pv.real(p));
+        }
+        if case.prescribed {
+            let f = 2.0e4 + 5.0e3 * (2.0 * t).sin();
+            let rudder = if t >= 1.0 { 500.0 } else { 0.0 };
+            for (&(_, y), value) in forces.iter().zip([f, f, 2.0e4, 2.0e4, rudder, rudder]) {
+                yv.set_real(y, value);
+            }
         }
         rows.push(std::array::from_fn(|i| yv.real(compared[i])));
         if k == n {
@@ -211,6 +231,7 @@ fn main() {
             g: 5e3,
             rough: false,
             t_end: 25.0,
+            prescribed: false,
         },
         Case {
             name: "calm5e4",
@@ -218,6 +239,7 @@ fn main() {
             g: 5e4,
             rough: false,
             t_end: 25.0,
+            prescribed: false,
         },
         Case {
             name: "rough",
@@ -225,11 +247,16 @@ fn main() {
             g: 5e4,
             rough: true,
             t_end: rough_t,
+            prescribed: false,
         },
+        Case { name: "reference", kn: 40.0, g: 0.0, rough: false, t_end: 3.0, prescribed: true },
     ];
-    let chosen: Vec<&str> = args.iter().filter(|a| !a.contains('=')).map(String::as_str).collect();
+    let mut chosen: Vec<&str> = args.iter().filter(|a| !a.contains('=')).map(String::as_str).collect();
+    if chosen.is_empty() {
+        chosen = vec!["calm5e3", "calm5e4", "rough"];
+    }
     let names = marine_fmus::numerics::ode::METHODS;
-    for case in all.iter().filter(|c| chosen.is_empty() || chosen.contains(&c.name)) {
+    for case in all.iter().filter(|c| chosen.contains(&c.name)) {
         let (reference, ref_s, ref_steps) = run(case, h, &solver(1, 1e-10, 1e-10));
         println!("{} ({} kn, G_delta {:.0e}, {} s, communication step {h} s): reference DormandPrince45 at 1e-10 {ref_s:.1} s CPU, {ref_steps} steps", case.name, case.kn, case.g, case.t_end);
         if kv("check").as_deref() != Some("0") {
