@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flying_yacht" guid="{9d6b8551-4fc5-1562-06fd-da547b03c8ec}" description="Flying (hydrofoil) motor yacht of paper 002: 6-DOF lumped-parameter model with hull, four J-foil legs, four foils and two rudders in a water-air medium and Airy waves, six appendage subsystems driven by control forces (eq. 44)" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flying_yacht" guid="{2efe4191-45de-2979-c265-066e259c2b2c}" description="Flying (hydrofoil) motor yacht of paper 002: 6-DOF lumped-parameter model with hull, four J-foil legs, four foils and two rudders in a water-air medium and Airy waves, six appendage subsystems driven by control forces (eq. 44)" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flying_yacht" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -516,10 +516,10 @@
     <ScalarVariable name="wave_seed" valueReference="149" description="random seed of the irregular sea: same seed, same sea as the ocean FMU" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator" valueReference="150" description="0 Rosenbrock 2(3) keeping its Jacobian while steps succeed (a W-method), 1 Dormand-Prince 5(4), 2 Rosenbrock 2(3) with a fresh Jacobian every step (the default: its error falls steadily as the communication step shrinks, where the kept Jacobian&apos;s does not at coarse steps, measured 3.5e-5 then 4.1e-5 from 0.05 to 0.025 s)" causality="parameter" variability="fixed">
-      <Integer min="0" max="2" start="2"/>
+    <ScalarVariable name="integrator" valueReference="150" description="0 Rosenbrock 2(3) keeping its Jacobian while steps succeed, 1 Dormand-Prince 5(4), 2 Rosenbrock 2(3) with a fresh Jacobian every step (the default before issue 11), 3 the Rosenbrock W-method ROS34PW2 (order 3(2), keeping its Jacobian while steps succeed; the default: at the same rtol and atol its largest errors in zE, theta, phi, speed and the deflections are 1.3 to 16 times smaller than those of 2 in the 25 s closed loops at 40 kn (G_delta 5e3, 5e4) and in 10 s of the rough-water case, for 17 to 48 % less CPU, and a third of its CPU in the soak; examples/flying_yacht_integrators, README)" causality="parameter" variability="fixed">
+      <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="atol" valueReference="151" description="absolute tolerance of the integrator per unit of each state&apos;s typical magnitude: atol x 10 m/s for the speeds, x 100 m for x and y, x 0.01 rad for the deflections, x 0.1 rad/s for their rates, x 1 (m, rad, m/s, rad/s) for the rest" causality="parameter" variability="fixed">
+    <ScalarVariable name="atol" valueReference="151" description="absolute tolerance of the integrator, times each state&apos;s tolerance scale: atol x 100 for x and y (m) and for the deflection rates (rad/s), x 1 for the rest (m/s, rad/s, m, rad)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.000000000000001" max="1" start="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="152" description="relative tolerance of the integrator" causality="parameter" variability="fixed">
