@@ -77,6 +77,10 @@ fn run(model: usize, seed: u64, steps: u64, h: f64, sets: &[(String, f64)], done
     let id = MODELS[model].info.identifier;
     // loggingOn: a discarded step's message reaches the logger and the report.
     let inst = fmi_calls::instantiate_logging(model, true);
+    // logCalls off: its messages (each call's arguments and results, formatted) are left out of
+    // the report anyway, and formatting them took about a sixth of flying_yacht's soak (callgrind).
+    let calls = std::ffi::CString::new(marine_fmus::fmi2::Category::Calls.name()).unwrap();
+    assert_eq!(fmi2SetDebugLogging(inst.c, 0, 1, &calls.as_ptr()), 0, "{id}: fmi2SetDebugLogging");
     let variables = MODELS[model].info.variables;
     for (name, value) in sets {
         let Some(vr) = variables.iter().position(|v| &v.name == name) else { continue };
