@@ -18,41 +18,16 @@
 //! reference; `h=SECONDS` the communication step
 //! (default 0.0025, the paper's).
 
-use marine_fmus::model::{Log, Model};
-use marine_fmus::registry;
-use marine_fmus::variables::{Value, Values};
+use marine_fmus::model::Log;
+use marine_fmus::variables::Value;
 
 const KNOT: f64 = 1852.0 / 3600.0;
 
-/// CPU time of this thread (s): steadier than wall time on a shared machine.
-fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: `ts` is a valid, writable timespec; the clock id is a constant the call accepts.
-    #[allow(unsafe_code)]
-    unsafe {
-        libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts);
-    }
-    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
-}
+#[path = "../tests/support/in_process.rs"]
+#[allow(unused)]
+mod in_process;
 
-fn vr(id: &str, name: &str) -> u32 {
-    let info = registry::by_identifier(id).unwrap().info;
-    info.variables
-        .iter()
-        .position(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no {name} in {id}")) as u32
-}
-
-fn start(id: &str, params: &[(&str, Value)]) -> (Box<dyn Model>, Values) {
-    let entry = registry::by_identifier(id).unwrap();
-    let mut model = (entry.construct)(None).unwrap();
-    let mut v = Values::from_table(entry.info.variables);
-    for (name, value) in params {
-        *v.get_mut(vr(id, name)).unwrap() = value.clone();
-    }
-    model.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
-    (model, v)
-}
+use in_process::{cpu_seconds, start, vr};
 
 const MEASURED: [&str; 4] = ["phi", "theta", "psi", "z_e"];
 const FORCES: [&str; 6] = ["f_foil1", "f_foil2", "f_foil3", "f_foil4", "f_rud1", "f_rud2"];

@@ -24,13 +24,11 @@ use marine_fmus::variables::{Value, Values};
 
 const KNOT: f64 = 1852.0 / 3600.0;
 
-fn vr(id: &str, name: &str) -> u32 {
-    let info = registry::by_identifier(id).unwrap().info;
-    info.variables
-        .iter()
-        .position(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no {name} in {id}")) as u32
-}
+#[path = "../tests/support/in_process.rs"]
+#[allow(unused)]
+mod in_process;
+
+use in_process::{start_with, vr};
 
 fn set(id: &str, v: &mut Values, name: &str, text: &str) {
     let r = vr(id, name);
@@ -44,14 +42,11 @@ fn set(id: &str, v: &mut Values, name: &str, text: &str) {
 }
 
 fn start(id: &str, params: &[(String, String)]) -> (Box<dyn Model>, Values) {
-    let entry = registry::by_identifier(id).unwrap();
-    let mut model = (entry.construct)(None).unwrap();
-    let mut v = Values::from_table(entry.info.variables);
-    for (k, val) in params {
-        set(id, &mut v, k, val);
-    }
-    model.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
-    (model, v)
+    start_with(id, |v| {
+        for (k, val) in params {
+            set(id, v, k, val);
+        }
+    })
 }
 
 const MEASURED: [&str; 4] = ["phi", "theta", "psi", "z_e"];

@@ -5,22 +5,15 @@
 //! largest deviation of the height from a tight reference solution (Dormand-Prince at rtol 1e-12).
 
 use marine_fmus::model::{Log, Model};
-use marine_fmus::registry;
 use marine_fmus::variables::{Value, Values};
-/// CPU time of this thread (s): steadier than wall time on a shared machine.
-fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: `ts` is a valid, writable timespec; the clock id is a constant the call accepts.
-    #[allow(unsafe_code)]
-    unsafe {
-        libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts);
-    }
-    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
-}
+#[path = "../tests/support/in_process.rs"]
+#[allow(unused)]
+mod in_process;
+
+use in_process::cpu_seconds;
 
 fn vr(name: &str) -> u32 {
-    let info = registry::by_identifier("cplane").unwrap().info;
-    info.variables.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no {name}")) as u32
+    in_process::vr("cplane", name)
 }
 
 fn set(v: &mut Values, name: &str, value: Value) {
@@ -28,14 +21,7 @@ fn set(v: &mut Values, name: &str, value: Value) {
 }
 
 fn start(parameters: &[(&str, Value)]) -> (Box<dyn Model>, Values) {
-    let entry = registry::by_identifier("cplane").unwrap();
-    let mut model = (entry.construct)(None).unwrap();
-    let mut v = Values::from_table(entry.info.variables);
-    for (name, value) in parameters {
-        set(&mut v, name, value.clone());
-    }
-    model.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
-    (model, v)
+    in_process::start("cplane", parameters)
 }
 
 fn trim(height: f64) -> (f64, f64) {
