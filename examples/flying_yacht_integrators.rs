@@ -224,7 +224,14 @@ fn main() {
             t_end: rough_t,
             prescribed: false,
         },
-        Case { name: "reference", kn: 40.0, g: 0.0, rough: false, t_end: 3.0, prescribed: true },
+        Case {
+            name: "reference",
+            kn: 40.0,
+            g: 0.0,
+            rough: false,
+            t_end: 3.0,
+            prescribed: true,
+        },
     ];
     let mut chosen: Vec<&str> = args.iter().filter(|a| !a.contains('=')).map(String::as_str).collect();
     if chosen.is_empty() {

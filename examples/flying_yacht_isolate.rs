@@ -331,13 +331,26 @@ fn probe(kn: f64, z: f64, theta_deg: f64, phi_deg: f64, extra: &[(String, String
         x[POS + 2] = z;
         x[EULER] = phi;
         x[EULER + 1] = theta;
-        x[DELTA..DELTA + 6].copy_from_slice(&[p[0] + p[2], p[0] - p[2], p[1] + p[2], p[1] - p[2], nominal[4], nominal[5]]);
+        x[DELTA..DELTA + 6].copy_from_slice(&[
+            p[0] + p[2],
+            p[0] - p[2],
+            p[1] + p[2],
+            p[1] - p[2],
+            nominal[4],
+            nominal[5],
+        ]);
         x
     };
-    let names = ["hull", "leg1", "leg2", "leg3", "leg4", "foil1", "foil2", "foil3", "foil4", "rud1", "rud2"];
+    let names = [
+        "hull", "leg1", "leg2", "leg3", "leg4", "foil1", "foil2", "foil3", "foil4", "rud1", "rud2",
+    ];
     let show = |label: &str, p: &[f64]| {
         let x = state(p);
-        let inputs = Inputs { thrust: p[3], delta_max: 12f64.to_radians(), ..Default::default() };
+        let inputs = Inputs {
+            thrust: p[3],
+            delta_max: 12f64.to_radians(),
+            ..Default::default()
+        };
         let mut dx = [0.0; N];
         let mut d = Diagnostics::default();
         derivatives(&cfg, &inputs, 0.0, &x, &mut dx, Some(&mut d));
@@ -345,7 +358,12 @@ fn probe(kn: f64, z: f64, theta_deg: f64, phi_deg: f64, extra: &[(String, String
         let hf = r * d.hydro_force;
         println!(
             "  {label}: immersed {} | hydro up {:.0} N, drag {:.0} N, buoyancy {:.0} N",
-            names.iter().zip(d.immersed.iter()).map(|(n, g)| format!("{n} {g:.3}")).collect::<Vec<_>>().join(" "),
+            names
+                .iter()
+                .zip(d.immersed.iter())
+                .map(|(n, g)| format!("{n} {g:.3}"))
+                .collect::<Vec<_>>()
+                .join(" "),
             -hf.z,
             -hf.x,
             d.buoyancy
@@ -355,7 +373,11 @@ fn probe(kn: f64, z: f64, theta_deg: f64, phi_deg: f64, extra: &[(String, String
     show("nominal deflections, no thrust", &[nominal[0], nominal[0], 0.0, 0.0]);
     let mut res = |p: &[f64], out: &mut [f64]| -> Result<(), String> {
         let x = state(p);
-        let inputs = Inputs { thrust: p[3], delta_max: 12f64.to_radians(), ..Default::default() };
+        let inputs = Inputs {
+            thrust: p[3],
+            delta_max: 12f64.to_radians(),
+            ..Default::default()
+        };
         let mut dx = [0.0; N];
         derivatives(&cfg, &inputs, 0.0, &x, &mut dx, None);
         let r = marine_fmus::physics::rigid_body::rotation_body_to_inertial(phi, theta, 0.0);
@@ -366,8 +388,18 @@ fn probe(kn: f64, z: f64, theta_deg: f64, phi_deg: f64, extra: &[(String, String
         out[3] = 10.0 * dx[RATES];
         Ok(())
     };
-    let opts = LeastSquaresOptions { max_iterations: 300, tolerance: 1e-9, ..Default::default() };
-    match levenberg_marquardt(&mut res, &[0.05, 0.05, 0.0, 2.0e4], 4, &[0.01, 0.01, 0.01, 1.0e4], &opts) {
+    let opts = LeastSquaresOptions {
+        max_iterations: 300,
+        tolerance: 1e-9,
+        ..Default::default()
+    };
+    match levenberg_marquardt(
+        &mut res,
+        &[0.05, 0.05, 0.0, 2.0e4],
+        4,
+        &[0.01, 0.01, 0.01, 1.0e4],
+        &opts,
+    ) {
         Ok(sol) => {
             let p = sol.x.clone();
             println!(

@@ -48,7 +48,11 @@ fn test1(parameters: &[(&str, Value)], high: (f64, f64), low: (f64, f64)) -> (Ve
 
 fn main() {
     let (high, low) = (trim(5.0), trim(3.5));
-    let tight = [("integrator", Value::Integer(1)), ("rtol", Value::Real(1e-12)), ("atol", Value::Real(1e-12))];
+    let tight = [
+        ("integrator", Value::Integer(1)),
+        ("rtol", Value::Real(1e-12)),
+        ("atol", Value::Real(1e-12)),
+    ];
     // `-- 0 2` runs only those methods (indices into METHODS), e.g. for a profiler.
     let only: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
     let (reference, _, _) = test1(&tight, high, low);
@@ -57,13 +61,23 @@ fn main() {
     // 1e-7): the Rosenbrock (2,3) pair at 1e-6 / 1e-7 is the accuracy to match.
     let settings = [(1e-7, 1e-8), (1e-6, 1e-7)];
     println!("paper 000 Test 1, 720 s simulated, 1 s communication steps");
-    println!("{:<40} {:>6} {:>6} {:>8} {:>7} {:>8} {:>11}", "integrator", "rtol", "atol", "cpu ms", "steps", "rhs", "max |dh| m");
-    for (index, (name, _)) in methods.iter().enumerate().filter(|(i, _)| only.is_empty() || only.contains(i)) {
+    println!(
+        "{:<40} {:>6} {:>6} {:>8} {:>7} {:>8} {:>11}",
+        "integrator", "rtol", "atol", "cpu ms", "steps", "rhs", "max |dh| m"
+    );
+    for (index, (name, _)) in methods
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| only.is_empty() || only.contains(i))
+    {
         for &(rtol, atol) in &settings {
             let mut best = f64::INFINITY;
             let mut result = None;
-            let parameters =
-                [("integrator", Value::Integer(index as i32)), ("rtol", Value::Real(rtol)), ("atol", Value::Real(atol))];
+            let parameters = [
+                ("integrator", Value::Integer(index as i32)),
+                ("rtol", Value::Real(rtol)),
+                ("atol", Value::Real(atol)),
+            ];
             // The explicit method is slow: one run of it, five of the others (the best CPU time).
             for _ in 0..if *name == "DormandPrince45" { 1 } else { 5 } {
                 let (h, seconds, v) = test1(&parameters, high, low);

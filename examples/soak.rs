@@ -80,10 +80,16 @@ fn run(model: usize, seed: u64, steps: u64, h: f64, sets: &[(String, f64)], done
     // logCalls off: its messages (each call's arguments and results, formatted) are left out of
     // the report anyway, and formatting them took about a sixth of flying_yacht's soak (callgrind).
     let calls = std::ffi::CString::new(marine_fmus::fmi2::Category::Calls.name()).unwrap();
-    assert_eq!(fmi2SetDebugLogging(inst.c, 0, 1, &calls.as_ptr()), 0, "{id}: fmi2SetDebugLogging");
+    assert_eq!(
+        fmi2SetDebugLogging(inst.c, 0, 1, &calls.as_ptr()),
+        0,
+        "{id}: fmi2SetDebugLogging"
+    );
     let variables = MODELS[model].info.variables;
     for (name, value) in sets {
-        let Some(vr) = variables.iter().position(|v| &v.name == name) else { continue };
+        let Some(vr) = variables.iter().position(|v| &v.name == name) else {
+            continue;
+        };
         let vr = vr as u32;
         let s = match variables[vr as usize].var_type() {
             VarType::Integer => fmi2SetInteger(inst.c, &vr, 1, &(*value as i32)),
@@ -102,7 +108,11 @@ fn run(model: usize, seed: u64, steps: u64, h: f64, sets: &[(String, f64)], done
     let mut hash = FNV_BASIS;
     let fail = |what: String| -> String {
         let msgs = inst.messages.lock().unwrap();
-        let told: Vec<&str> = msgs.iter().filter(|m| m.1 != "logCalls").map(|m| m.2.as_str()).collect();
+        let told: Vec<&str> = msgs
+            .iter()
+            .filter(|m| m.1 != "logCalls")
+            .map(|m| m.2.as_str())
+            .collect();
         format!("{id} seed {seed}: {what}; the FMU said: {told:?}")
     };
     for k in 0..steps {
@@ -147,7 +157,11 @@ fn run(model: usize, seed: u64, steps: u64, h: f64, sets: &[(String, f64)], done
 
 fn rss_mib() -> f64 {
     let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
-    let pages: f64 = statm.split_whitespace().nth(1).and_then(|p| p.parse().ok()).unwrap_or(0.0);
+    let pages: f64 = statm
+        .split_whitespace()
+        .nth(1)
+        .and_then(|p| p.parse().ok())
+        .unwrap_or(0.0);
     pages * 4096.0 / (1024.0 * 1024.0)
 }
 
@@ -213,7 +227,9 @@ fn main() {
         let results: Vec<(u64, Result<u64, String>)> = handles.into_iter().map(|t| t.join().unwrap()).collect();
         for (s, r) in &results {
             match r {
-                Ok(hash) => println!("{id}: seed {s}: {hours} h in {steps} steps of {h} s: ok, output hash {hash:016x}"),
+                Ok(hash) => {
+                    println!("{id}: seed {s}: {hours} h in {steps} steps of {h} s: ok, output hash {hash:016x}")
+                }
                 Err(e) => {
                     println!("{id}: FAILED: {e}");
                     failed = true;

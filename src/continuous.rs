@@ -74,7 +74,13 @@ pub trait ContinuousModel: Clone + Send + 'static {
 
     /// The analytic Jacobian `df/dx` into `jac`, when the model has one (default: finite
     /// differences by the integrator).
-    fn jacobian(&mut self, _values: &Values, _t: f64, _x: &[f64], _jac: &mut DMatrix<f64>) -> Option<Result<(), String>> {
+    fn jacobian(
+        &mut self,
+        _values: &Values,
+        _t: f64,
+        _x: &[f64],
+        _jac: &mut DMatrix<f64>,
+    ) -> Option<Result<(), String>> {
         None
     }
 
@@ -101,7 +107,11 @@ pub trait ContinuousModel: Clone + Send + 'static {
         if saved.is_empty() {
             Ok(())
         } else {
-            Err(format!("{}: no discrete state expected, got {} numbers", self.info().identifier, saved.len()))
+            Err(format!(
+                "{}: no discrete state expected, got {} numbers",
+                self.info().identifier,
+                saved.len()
+            ))
         }
     }
 }
@@ -149,7 +159,11 @@ impl<M: ContinuousModel> Continuous<M> {
         solver.tolerances.validate().map_err(|e| format!("{id}: {e}"))?;
         let nominals = model.nominals();
         if nominals.len() != x.len() {
-            return Err(format!("{id}: {} nominal scales for {} states", nominals.len(), x.len()));
+            return Err(format!(
+                "{id}: {} nominal scales for {} states",
+                nominals.len(),
+                x.len()
+            ));
         }
         let mut integrator = integrator(solver.method, x.len()).map_err(|e| format!("{id}: {e}"))?;
         integrator.set_scales(&nominals).map_err(|e| format!("{id}: {e}"))?;
@@ -160,7 +174,6 @@ impl<M: ContinuousModel> Continuous<M> {
             work: Work::default(),
         })
     }
-
 }
 
 /// The model with the inputs held, as an ODE for the integrators. The first error message of a
@@ -208,14 +221,19 @@ impl<M: ContinuousModel> Model for Continuous<M> {
 
     fn evaluate(&mut self, values: &mut Values, time: f64) -> Result<(), String> {
         let id = self.model.info().identifier;
-        let run = self.run.as_ref().ok_or_else(|| format!("{id}: evaluated before initialisation"))?;
+        let run = self
+            .run
+            .as_ref()
+            .ok_or_else(|| format!("{id}: evaluated before initialisation"))?;
         self.model.outputs(values, time, &run.x, &run.work)
     }
 
     fn step(&mut self, values: &mut Values, t: f64, h: f64, log: &mut Log) -> Result<(), StepError> {
         let Continuous { model, run } = self;
         let id = model.info().identifier;
-        let run = run.as_mut().ok_or_else(|| StepError::Error(format!("{id}: step before initialisation")))?;
+        let run = run
+            .as_mut()
+            .ok_or_else(|| StepError::Error(format!("{id}: step before initialisation")))?;
         let mut sys = System {
             model,
             values,
@@ -223,14 +241,20 @@ impl<M: ContinuousModel> Model for Continuous<M> {
             first_error: None,
         };
         run.integrator.reset_stats();
-        let result = run.integrator.integrate(&mut sys, t, t + h, &mut run.x, &run.solver.tolerances);
+        let result = run
+            .integrator
+            .integrate(&mut sys, t, t + h, &mut run.x, &run.solver.tolerances);
         let first_error = sys.first_error.take();
         run.work.add(run.integrator.stats());
         if let Err(e) = result {
-            let cause = first_error.map(|c| format!(" (first derivative failure: {c})")).unwrap_or_default();
+            let cause = first_error
+                .map(|c| format!(" (first derivative failure: {c})"))
+                .unwrap_or_default();
             return Err(StepError::Discard(format!("{id}: {e}{cause}")));
         }
-        model.outputs(values, t + h, &run.x, &run.work).map_err(StepError::Error)?;
+        model
+            .outputs(values, t + h, &run.x, &run.work)
+            .map_err(StepError::Error)?;
         model.after_step(values, t + h, log);
         Ok(())
     }
@@ -264,11 +288,23 @@ impl<M: ContinuousModel> Model for Continuous<M> {
             return Err(bad(&format!("number {i} is {}", s[i])));
         }
         let count = |v: f64| -> Option<usize> { (v >= 0.0 && v.fract() == 0.0 && v < 1e9).then_some(v as usize) };
-        let n = s.first().copied().and_then(count).ok_or_else(|| bad("no state count"))?;
+        let n = s
+            .first()
+            .copied()
+            .and_then(count)
+            .ok_or_else(|| bad("no state count"))?;
         let x = s.get(1..1 + n).ok_or_else(|| bad("too short for the states"))?;
-        let k = s.get(1 + n).copied().and_then(count).ok_or_else(|| bad("no integrator count"))?;
-        let saved = s.get(2 + n..2 + n + k).ok_or_else(|| bad("too short for the integrator"))?;
-        let counters = s.get(2 + n + k..6 + n + k).ok_or_else(|| bad("too short for the counters"))?;
+        let k = s
+            .get(1 + n)
+            .copied()
+            .and_then(count)
+            .ok_or_else(|| bad("no integrator count"))?;
+        let saved = s
+            .get(2 + n..2 + n + k)
+            .ok_or_else(|| bad("too short for the integrator"))?;
+        let counters = s
+            .get(2 + n + k..6 + n + k)
+            .ok_or_else(|| bad("too short for the counters"))?;
         let discrete = &s[6 + n + k..];
         let mut restored = self.model.clone();
         restored.rebuild(values)?;
@@ -277,7 +313,9 @@ impl<M: ContinuousModel> Model for Continuous<M> {
         run.integrator.restore(saved).map_err(|e| format!("{id}: {e}"))?;
         // Counts are whole numbers from 0 to 2^53 (found by the deserialize fuzz target: a
         // counter of 1.8e19 overflowed the next step's addition).
-        if let Some(i) = (0..4).find(|&i| !(counters[i] >= 0.0 && counters[i].fract() == 0.0 && counters[i] <= 9.007_199_254_740_992e15)) {
+        if let Some(i) = (0..4)
+            .find(|&i| !(counters[i] >= 0.0 && counters[i].fract() == 0.0 && counters[i] <= 9.007_199_254_740_992e15))
+        {
             return Err(bad(&format!("work counter {i} is {}", counters[i])));
         }
         let [steps, rhs_evals, rejected, jacobians] = [0, 1, 2, 3].map(|i| counters[i] as u64);
@@ -317,7 +355,11 @@ mod tests {
         description: "test",
         version: "0",
         variables: VARIABLES,
-        default_experiment: DefaultExperiment { start: 0.0, stop: 1.0, step: 0.1 },
+        default_experiment: DefaultExperiment {
+            start: 0.0,
+            stop: 1.0,
+            step: 0.1,
+        },
         reference: "",
         documentation: "",
         resources: &[],
@@ -385,7 +427,10 @@ mod tests {
     fn fresh(method: i32) -> (Continuous<Oscillator>, Values) {
         let mut v = Values::from_table(VARIABLES);
         *v.get_mut(METHOD).unwrap() = crate::variables::Value::Integer(method);
-        let mut m = Continuous::new(Oscillator { omega: 0.0, outputs_written: 0.0 });
+        let mut m = Continuous::new(Oscillator {
+            omega: 0.0,
+            outputs_written: 0.0,
+        });
         m.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
         (m, v)
     }
@@ -477,7 +522,10 @@ mod tests {
             }
         }
         let mut v = Values::from_table(VARIABLES);
-        let mut m = Continuous::new(Failing(Oscillator { omega: 0.0, outputs_written: 0.0 }));
+        let mut m = Continuous::new(Failing(Oscillator {
+            omega: 0.0,
+            outputs_written: 0.0,
+        }));
         m.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
         let before = m.save_state();
         match m.step(&mut v, 0.0, 0.1, &mut Log::default()) {

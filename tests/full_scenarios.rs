@@ -30,14 +30,22 @@ fn every_model_runs_its_default_experiment_through_the_c_api() {
         for k in 0..n {
             let t = x.start + k as f64 * x.step;
             let s = fmi2DoStep(inst.c, t, x.step, 1);
-            assert_eq!(s, 0, "{id}: step at t = {t}: {:?}", inst.messages.lock().unwrap().last());
+            assert_eq!(
+                s,
+                0,
+                "{id}: step at t = {t}: {:?}",
+                inst.messages.lock().unwrap().last()
+            );
             assert_eq!(fmi2GetReal(inst.c, reals.as_ptr(), reals.len(), out.as_mut_ptr()), 0);
             assert!(out.iter().all(|v| v.is_finite()), "{id} at t = {t}");
         }
         let mut stop = 0.0;
         assert_eq!(fmi2GetRealStatus(inst.c, 2, &mut stop), 0);
         let end = x.start + n as f64 * x.step;
-        assert!((stop - end).abs() < 1e-6 * end.abs().max(1.0), "{id}: ended at {stop}, expected {end}");
+        assert!(
+            (stop - end).abs() < 1e-6 * end.abs().max(1.0),
+            "{id}: ended at {stop}, expected {end}"
+        );
         assert_eq!(fmi2Terminate(inst.c), 0);
         fmi2FreeInstance(inst.c);
     }

@@ -9,9 +9,17 @@ mod fmi_calls;
 use std::path::{Path, PathBuf};
 
 fn inputs(kind: &str, target: &str) -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz").join(kind).join(target);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fuzz")
+        .join(kind)
+        .join(target);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map(|d| d.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_file()).collect())
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .map(|e| e.path())
+                .filter(|p| p.is_file())
+                .collect()
+        })
         .unwrap_or_default();
     files.retain(|p| p.file_name().is_some_and(|n| !n.to_string_lossy().starts_with('.')));
     files.sort();
@@ -45,17 +53,29 @@ fn replay(target: &str, run: fn(&[u8])) -> usize {
 
 #[test]
 fn call_sequences_found_by_the_fuzzer_keep_the_contract() {
-    assert!(replay("calls", |d| { fmi_calls::run_calls(d); }) > 0, "no inputs to replay");
+    assert!(
+        replay("calls", |d| {
+            fmi_calls::run_calls(d);
+        }) > 0,
+        "no inputs to replay"
+    );
     // The seeds reach stepping: the decoder means what the seeds were written to say.
     for p in inputs("seeds", "calls") {
         let (calls, steps) = fmi_calls::run_calls(&std::fs::read(&p).unwrap());
-        assert!(calls > 10 && steps >= 10, "{}: {calls} calls, {steps} steps", p.display());
+        assert!(
+            calls > 10 && steps >= 10,
+            "{}: {calls} calls, {steps} steps",
+            p.display()
+        );
     }
 }
 
 #[test]
 fn serialized_states_found_by_the_fuzzer_keep_the_contract() {
-    assert!(replay("deserialize", fmi_calls::run_deserialize) > 0, "no inputs to replay");
+    assert!(
+        replay("deserialize", fmi_calls::run_deserialize) > 0,
+        "no inputs to replay"
+    );
 }
 
 #[test]

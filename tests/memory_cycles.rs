@@ -29,7 +29,10 @@ fn state_cycle(inst: &fmi_calls::Inst) {
     let mut bytes = vec![0u8; size];
     assert_eq!(fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr() as *mut c_char, size), 0);
     let mut d: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, size, &mut d), 0);
+    assert_eq!(
+        fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, size, &mut d),
+        0
+    );
     assert_eq!(fmi2SetFMUstate(c, d), 0);
     assert_eq!(fmi2FreeFMUstate(c, &mut s), 0);
     assert_eq!(fmi2FreeFMUstate(c, &mut d), 0);
@@ -74,7 +77,10 @@ fn state_and_instance_cycles_keep_memory_flat() {
         assert_eq!(fmi2DoStep(inst.c, 0.0, 0.1, 1), 0);
         let t = Instant::now();
         let g = growth(states, states / 10, || state_cycle(&inst));
-        eprintln!("{id}: {states} state cycles, RSS growth {g} KiB, {:.1} s", t.elapsed().as_secs_f64());
+        eprintln!(
+            "{id}: {states} state cycles, RSS growth {g} KiB, {:.1} s",
+            t.elapsed().as_secs_f64()
+        );
         assert!(g < FLAT_KIB, "{id}: {states} state cycles grew the RSS by {g} KiB");
         fmi2FreeInstance(inst.c);
         let t = Instant::now();
@@ -83,6 +89,9 @@ fn state_and_instance_cycles_keep_memory_flat() {
             "{id}: {instances} instantiate/initialise/step/free cycles, RSS growth {g} KiB, {:.1} s",
             t.elapsed().as_secs_f64()
         );
-        assert!(g < FLAT_KIB, "{id}: {instances} instance cycles grew the RSS by {g} KiB");
+        assert!(
+            g < FLAT_KIB,
+            "{id}: {instances} instance cycles grew the RSS by {g} KiB"
+        );
     }
 }

@@ -101,7 +101,9 @@ impl Run {
             let t = k as f64 * h;
             let inputs = schedule(t);
             self.set(&inputs);
-            self.model.step(&mut self.values, t, h, &mut log).unwrap_or_else(|e| panic!("{}: step at t = {t}: {e:?}", self.id));
+            self.model
+                .step(&mut self.values, t, h, &mut log)
+                .unwrap_or_else(|e| panic!("{}: step at t = {t}: {e:?}", self.id));
             rows.push(self.row(t + h));
         }
         rows
@@ -109,7 +111,9 @@ impl Run {
 }
 
 fn reference_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join("reference")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("reference")
 }
 
 /// Compares `rows` with `tests/reference/<name>.csv` (or rewrites it with UPDATE_REFERENCE=1).
@@ -125,7 +129,13 @@ fn check(name: &str, rows: &[String]) {
         .unwrap_or_else(|e| panic!("{}: {e} (UPDATE_REFERENCE=1 writes it)", path.display()));
     let (ours, theirs): (Vec<&str>, Vec<&str>) = (text.lines().collect(), committed.lines().collect());
     assert_eq!(ours[0], theirs[0], "{name}: the output columns changed");
-    assert_eq!(ours.len(), theirs.len(), "{name}: {} rows, reference has {}", ours.len(), theirs.len());
+    assert_eq!(
+        ours.len(),
+        theirs.len(),
+        "{name}: {} rows, reference has {}",
+        ours.len(),
+        theirs.len()
+    );
     let header: Vec<&str> = ours[0].split(',').collect();
     for (k, (a, b)) in ours.iter().zip(&theirs).enumerate().skip(1) {
         if a != b {
@@ -152,7 +162,11 @@ fn cplane_test1_matches_its_reference() {
     let mut run = Run::new("cplane", &[]);
     let start = (run.real("trim_delta_wingtip"), run.real("trim_delta_canard"));
     let deflect = |(tips, canard): (f64, f64)| {
-        vec![Set::R("delta_wingtip_port", tips), Set::R("delta_wingtip_starboard", tips), Set::R("delta_canard", canard)]
+        vec![
+            Set::R("delta_wingtip_port", tips),
+            Set::R("delta_wingtip_starboard", tips),
+            Set::R("delta_canard", canard),
+        ]
     };
     run.set(&deflect(start));
     let rows = run.record(720, 1.0, |t| deflect(if t < 360.0 { high } else { low }));
@@ -164,7 +178,11 @@ fn cplane_test1_matches_its_reference() {
 fn cplane_canard_step_matches_its_reference() {
     let mut run = Run::new("cplane", &[]);
     let (tips, canard) = (run.real("trim_delta_wingtip"), run.real("trim_delta_canard"));
-    run.set(&[Set::R("delta_wingtip_port", tips), Set::R("delta_wingtip_starboard", tips), Set::R("delta_canard", canard)]);
+    run.set(&[
+        Set::R("delta_wingtip_port", tips),
+        Set::R("delta_wingtip_starboard", tips),
+        Set::R("delta_canard", canard),
+    ]);
     let rows = run.record(800, 0.05, |t| {
         if t >= 10.0 {
             vec![Set::R("delta_canard", 16f64.to_radians())]
@@ -194,7 +212,12 @@ fn cplane_explicit_integrator_matches_its_reference() {
 fn ocean_matches_its_reference() {
     let mut run = Run::new(
         "ocean",
-        &[Set::I("wave_model", 2), Set::R("hs", 2.0), Set::R("tp", 8.0), Set::I("current_profile", 2)],
+        &[
+            Set::I("wave_model", 2),
+            Set::R("hs", 2.0),
+            Set::R("tp", 8.0),
+            Set::I("current_profile", 2),
+        ],
     );
     let rows = run.record(600, 0.1, |t| vec![Set::R("z", -2.0 + 0.01 * t)]);
     check("ocean", &rows);
@@ -205,7 +228,10 @@ fn ocean_matches_its_reference() {
 fn yacht_pid_matches_its_reference() {
     let mut run = Run::new("yacht_pid", &[]);
     let rows = run.record(2000, 0.01, |t| {
-        vec![Set::R("z_e", -1.0 + 0.2 * (0.5 * t).sin()), Set::R("phi", 0.05 * (0.3 * t).cos())]
+        vec![
+            Set::R("z_e", -1.0 + 0.2 * (0.5 * t).sin()),
+            Set::R("phi", 0.05 * (0.3 * t).cos()),
+        ]
     });
     check("yacht_pid", &rows);
 }

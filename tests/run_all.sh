@@ -10,6 +10,13 @@ source tests/setup_env.sh
 if [ -z "${FMU_BUILD_LINUX64_ONLY:-}" ] || [ "${FMU_BUILD_LINUX64_ONLY}" = 0 ]; then
   bash tests/setup_cross.sh --wine
 fi
+# Formatting (rustfmt.toml): checked where rustfmt is installed, before anything is built.
+if cargo fmt --version > /dev/null 2>&1; then
+  cargo fmt --all --check
+  cargo fmt --manifest-path tests/fuzz/Cargo.toml --check
+else
+  echo "rustfmt not installed: formatting not checked"
+fi
 cargo test --workspace
 cargo run --release -p fmu-build
 "$PY" -m pytest tests/python -q

@@ -701,19 +701,28 @@ mod tests {
         let log: Messages = Arc::default();
         let sink = log.clone();
         let logger: Logger = Box::new(move |s, c, m| sink.lock().unwrap().push((s, c.into(), m.into())));
-        let mut inst = Instance::new("toy", "{toy}", construct, None, true, logger).map_err(|e| e.1).unwrap();
+        let mut inst = Instance::new("toy", "{toy}", construct, None, true, logger)
+            .map_err(|e| e.1)
+            .unwrap();
         assert_eq!(inst.enter_initialization_mode(), Status::Ok);
         let n0 = initializations();
         // A failing initialisation (u = 7 panics) is tried once, then answered from memory.
         set_u(&mut inst, 7.0);
         assert_eq!(y(&mut inst), Err(Status::Error));
-        assert!(last(&log).starts_with("panic in fmi2GetReal: seven is not allowed"), "{}", last(&log));
+        assert!(
+            last(&log).starts_with("panic in fmi2GetReal: seven is not allowed"),
+            "{}",
+            last(&log)
+        );
         assert_eq!(y(&mut inst), Err(Status::Error));
         assert_eq!(inst.exit_initialization_mode(), Status::Error);
         assert_eq!(initializations(), n0 + 1);
         let text = last(&log);
         assert!(text.starts_with("panic in fmi2GetReal: seven"), "{text}");
-        assert!(text.ends_with("(at fmi2ExitInitializationMode, with no input or parameter changed since)"), "{text}");
+        assert!(
+            text.ends_with("(at fmi2ExitInitializationMode, with no input or parameter changed since)"),
+            "{text}"
+        );
         // A changed input tries again; a success is not repeated by fmi2ExitInitializationMode.
         set_u(&mut inst, 3.0);
         assert_eq!(y(&mut inst), Ok(9.0));

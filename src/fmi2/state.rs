@@ -108,7 +108,9 @@ pub fn decode(bytes: &[u8], guid: &str, table: &[Variable]) -> Result<Snapshot, 
     let time = r.f64()?;
     let start_time = r.f64()?;
     if !(time.is_finite() && start_time.is_finite()) {
-        return Err(format!("time {time} s, start time {start_time} s: expected finite numbers"));
+        return Err(format!(
+            "time {time} s, start time {start_time} s: expected finite numbers"
+        ));
     }
     let n = r.count()?;
     if n != table.len() {

@@ -100,7 +100,14 @@ pub fn solve(
         reason,
     };
     if !max.is_finite() {
-        return result(x, max, 0, evaluations, false, "the residual cannot be evaluated at the start".into());
+        return result(
+            x,
+            max,
+            0,
+            evaluations,
+            false,
+            "the residual cannot be evaluated at the start".into(),
+        );
     }
     let mut trial = vec![0.0; n];
     let mut ftrial = vec![0.0; n];
@@ -119,7 +126,14 @@ pub fn solve(
             trial[j] += h;
             let (m, _) = eval(&trial, &mut ftrial, &mut evaluations);
             if !m.is_finite() {
-                return result(x, max, it, evaluations, false, format!("the residual fails next to the iterate (unknown {j})"));
+                return result(
+                    x,
+                    max,
+                    it,
+                    evaluations,
+                    false,
+                    format!("the residual fails next to the iterate (unknown {j})"),
+                );
             }
             for i in 0..n {
                 jac[(i, j)] = (ftrial[i] - fx[i]) / (h * p.f_scale[i]);
@@ -172,7 +186,10 @@ pub fn solve(
     let reason = if converged {
         String::new()
     } else {
-        format!("{} iterations without convergence (largest scaled residual {max:.3e})", o.max_iterations)
+        format!(
+            "{} iterations without convergence (largest scaled residual {max:.3e})",
+            o.max_iterations
+        )
     };
     result(x, max, o.max_iterations, evaluations, converged, reason)
 }

@@ -228,7 +228,9 @@ impl GridTable {
     /// undefined cell or tables whose axes differ in length.
     pub fn eval_each_in<const K: usize>(tables: [&GridTable; K], cell: &GridCell) -> [f64; K] {
         let nd = tables[0].axes.len();
-        let same_grid = tables.iter().all(|t| t.axes.len() == nd && t.axes.iter().zip(&tables[0].axes).all(|(a, b)| a.len() == b.len()));
+        let same_grid = tables
+            .iter()
+            .all(|t| t.axes.len() == nd && t.axes.iter().zip(&tables[0].axes).all(|(a, b)| a.len() == b.len()));
         if !cell.defined || cell.nd != nd || !same_grid {
             return [f64::NAN; K];
         }

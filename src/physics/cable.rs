@@ -427,7 +427,10 @@ mod tests {
         for i in 0..=90 {
             let phi = (i as f64).to_radians();
             let series = 0.5 - 0.1 * phi.cos() + 0.1 * phi.sin() - 0.4 * (2.0 * phi).cos() - 0.011 * (2.0 * phi).sin();
-            assert!((loading_function_normal_of(phi.cos(), phi.sin()) - series).abs() < 1e-15, "{i} deg");
+            assert!(
+                (loading_function_normal_of(phi.cos(), phi.sin()) - series).abs() < 1e-15,
+                "{i} deg"
+            );
         }
     }
 }

@@ -90,7 +90,9 @@ impl FoilPolar {
     /// How far (rad, >= 0) `alpha_rad` lies beyond the nearer end of the unstalled range: 0
     /// inside it (NaN for NaN).
     pub fn past_stall(&self, alpha_rad: f64) -> f64 {
-        (alpha_rad - self.stall_angle_high()).max(self.stall_angle_low() - alpha_rad).max(0.0)
+        (alpha_rad - self.stall_angle_high())
+            .max(self.stall_angle_low() - alpha_rad)
+            .max(0.0)
     }
 }
 
@@ -596,11 +598,18 @@ mod tests {
     fn the_stall_transition_blends_without_a_jump() {
         let p = thin_polar();
         let sharp = geom();
-        let smooth = FoilGeometry { stall_transition: 2f64.to_radians(), ..geom() };
+        let smooth = FoilGeometry {
+            stall_transition: 2f64.to_radians(),
+            ..geom()
+        };
         let at = |g: &FoilGeometry, deg: f64| foil_loads(&p, g, RHO, Vector3::new(2.0, 0.0, 0.0), deg.to_radians());
         // Just past the polar's 20 deg end: the sharp switch drops most of the lift at once, the
         // transition almost nothing; both are flagged stalled.
-        let (inside, sharp_past, smooth_past) = (at(&sharp, 20.0 - 1e-6), at(&sharp, 20.0 + 1e-6), at(&smooth, 20.0 + 1e-6));
+        let (inside, sharp_past, smooth_past) = (
+            at(&sharp, 20.0 - 1e-6),
+            at(&sharp, 20.0 + 1e-6),
+            at(&smooth, 20.0 + 1e-6),
+        );
         assert!((inside.force - sharp_past.force).norm() > 0.5 * inside.force.norm());
         assert!((inside.force - smooth_past.force).norm() < 1e-6 * inside.force.norm());
         assert!(sharp_past.stalled && smooth_past.stalled && !inside.stalled);
@@ -614,7 +623,9 @@ mod tests {
         };
         assert!((mid.force - (plate.force + attached) * 0.5).norm() < 1e-9 * attached.norm());
         // Negative stall alike, and the weight itself.
-        assert!((at(&smooth, -20.0 - 1e-6).force - at(&smooth, -20.0 + 1e-6).force).norm() < 1e-5 * inside.force.norm());
+        assert!(
+            (at(&smooth, -20.0 - 1e-6).force - at(&smooth, -20.0 + 1e-6).force).norm() < 1e-5 * inside.force.norm()
+        );
         assert_eq!(stall_blend_weight(0.0, 0.1), 0.0);
         assert_eq!(stall_blend_weight(0.05, 0.1), 0.5);
         assert_eq!(stall_blend_weight(0.1, 0.1), 1.0);
@@ -669,7 +680,12 @@ mod tests {
         for &pitch in &[-0.1, 0.05, 0.3] {
             let a = foil_loads(&p, &g, RHO, u, pitch);
             let b = foil_loads_oriented(&p, &g, RHO, u, &section_orientation(0.0, pitch, 0.0));
-            assert!((a.force - b.force).norm() < 1e-9 * (1.0 + a.force.norm()), "{} {}", a.force, b.force);
+            assert!(
+                (a.force - b.force).norm() < 1e-9 * (1.0 + a.force.norm()),
+                "{} {}",
+                a.force,
+                b.force
+            );
             assert!((a.alpha - b.alpha).abs() < 1e-12 && a.stalled == b.stalled);
         }
         // A foil with 30 deg dihedral: its lift has no spanwise part, tilts by the dihedral
@@ -679,7 +695,11 @@ mod tests {
         let flow = Vector3::new(3.0, 0.0, 0.0);
         let l = foil_loads_oriented(&p, &g, RHO, flow, &r);
         let span = r.transpose() * Vector3::y();
-        assert!(l.force.dot(&span).abs() < 1e-9 && l.force.y > 0.0 && l.force.z < 0.0, "{}", l.force);
+        assert!(
+            l.force.dot(&span).abs() < 1e-9 && l.force.y > 0.0 && l.force.z < 0.0,
+            "{}",
+            l.force
+        );
         assert!((l.force.y.atan2(-l.force.z) - dihedral).abs() < 0.06, "{}", l.force);
         // A yawed section (nose to starboard by 0.1 rad) in a forward flow: paper 002's sideslip
         // beta = -atan(v/u) (eq. 11) is +0.1, so C > 0 (eq. 23), which pushes it to starboard.

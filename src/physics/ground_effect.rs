@@ -117,7 +117,11 @@ mod tests {
         assert!((f.inlet_velocity - u * 0.2 / gap(c)).abs() < 1e-9);
         // Closed form: int (1 - 0.04/h^2) dxi = c - 0.04 (1/0.2 - 1/h_le)/0.1.
         let exact = 0.5 * rho * u * u * (c - 0.04 * (1.0 / 0.2 - 1.0 / gap(c)) / 0.1);
-        assert!((f.pressure_integral / exact - 1.0).abs() < 1e-6, "{} {exact}", f.pressure_integral);
+        assert!(
+            (f.pressure_integral / exact - 1.0).abs() < 1e-6,
+            "{} {exact}",
+            f.pressure_integral
+        );
     }
 
     #[test]

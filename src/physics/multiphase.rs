@@ -125,7 +125,11 @@ pub fn immersion_with<D: FnMut(Vector3<f64>) -> f64 + ?Sized>(
     let mut station = |y: f64| {
         let (te, le) = (d(0.0, y, 0.0), d(l, y, 0.0));
         let (te_top, le_top) = (d(0.0, y, -h), d(l, y, -h));
-        (l * edge_fraction(te, le), h * edge_fraction(te, te_top), h * edge_fraction(le, le_top))
+        (
+            l * edge_fraction(te, le),
+            h * edge_fraction(te, te_top),
+            h * edge_fraction(le, le_top),
+        )
     };
     let (lw, h_te, h_le, sz) = match chord {
         WettedChord::MidSpan => {
@@ -248,7 +252,11 @@ mod tests {
         let mid = immersion_with(&shape(), origin, &rot, &mut depth, WettedChord::MidSpan);
         let strips = immersion_with(&shape(), origin, &rot, &mut depth, WettedChord::SpanStrips);
         // The bottom alone (c_x = c_y = 0): S_w = S_z.
-        let bottom = BoxShape { cx: 0.0, cy: 0.0, ..shape() };
+        let bottom = BoxShape {
+            cx: 0.0,
+            cy: 0.0,
+            ..shape()
+        };
         let sz_mid = immersion_with(&bottom, origin, &rot, &mut depth, WettedChord::MidSpan).wetted_surface;
         let sz = immersion_with(&bottom, origin, &rot, &mut depth, WettedChord::SpanStrips).wetted_surface;
         let wet = (0.5 * phi.sin() - 0.05) / phi.sin();
@@ -262,8 +270,20 @@ mod tests {
         assert!((sz - 2.0 * 0.375).abs() < 1e-12, "{sz}");
         assert!(strips.fraction > mid.fraction + 0.2);
         // Level in roll, the two readings are the same to the last bit.
-        let a = immersion_with(&shape(), Vector3::new(0.0, 0.0, 0.1), &Matrix3::identity(), &mut depth, WettedChord::MidSpan);
-        let b = immersion_with(&shape(), Vector3::new(0.0, 0.0, 0.1), &Matrix3::identity(), &mut depth, WettedChord::SpanStrips);
+        let a = immersion_with(
+            &shape(),
+            Vector3::new(0.0, 0.0, 0.1),
+            &Matrix3::identity(),
+            &mut depth,
+            WettedChord::MidSpan,
+        );
+        let b = immersion_with(
+            &shape(),
+            Vector3::new(0.0, 0.0, 0.1),
+            &Matrix3::identity(),
+            &mut depth,
+            WettedChord::SpanStrips,
+        );
         assert_eq!(a, b);
     }
 

@@ -149,7 +149,18 @@ pub struct PlaningSurface {
 /// `v`: Savitsky's lift and centre of pressure (eqs. 2-5) and ITTC-1957 friction on the mean bottom
 /// velocity with the roughness allowance `dcf` (reading A.1 step 10).
 #[allow(clippy::too_many_arguments)]
-pub fn planing_surface(rho: f64, nu: f64, g: f64, v: f64, beam: f64, trim: f64, beta: f64, lam: f64, area: f64, dcf: f64) -> PlaningSurface {
+pub fn planing_surface(
+    rho: f64,
+    nu: f64,
+    g: f64,
+    v: f64,
+    beam: f64,
+    trim: f64,
+    beta: f64,
+    lam: f64,
+    area: f64,
+    dcf: f64,
+) -> PlaningSurface {
     if !(lam > 0.0) {
         return PlaningSurface::default();
     }
@@ -158,7 +169,12 @@ pub fn planing_surface(rho: f64, nu: f64, g: f64, v: f64, beam: f64, trim: f64, 
     let cp = centre_of_pressure_fraction(cv, lam) * lam * beam;
     let vm = mean_bottom_velocity(v, trim, beta, lam);
     let viscous = bottom_friction(rho, nu, vm, lam * beam, area, dcf);
-    PlaningSurface { lift, viscous, cp, mean_velocity: vm }
+    PlaningSurface {
+        lift,
+        viscous,
+        cp,
+        mean_velocity: vm,
+    }
 }
 
 /// Friction drag (N) of a wetted bottom of area `area` and length `length` at the velocity `vm`
@@ -219,7 +235,8 @@ mod tests {
 
     #[test]
     fn savitsky_lift_matches_the_coefficient_form_and_is_finite_at_rest() {
-        let (rho, g, v, b, trim, lam): (f64, f64, f64, f64, f64, f64) = (1025.0, 9.81, 20.0, 0.96, 4f64.to_radians(), 3.0);
+        let (rho, g, v, b, trim, lam): (f64, f64, f64, f64, f64, f64) =
+            (1025.0, 9.81, 20.0, 0.96, 4f64.to_radians(), 3.0);
         let cv = v / (g * b).sqrt();
         let cl0 = 4f64.powf(1.1) * (0.012 * lam.sqrt() + 0.0055 * lam.powf(2.5) / (cv * cv));
         let clb = cl0 - 0.0065 * 13.0 * cl0.powf(0.6);
@@ -255,7 +272,8 @@ mod tests {
         assert_eq!(hydrostatic_share(9.81, 0.0, 0.96, 3.0), 1.0);
         let cv = 4.0;
         let v = cv * (9.81f64 * 0.96).sqrt();
-        let expected = 0.0055 * 3f64.powf(2.5) / (cv * cv) / (0.012 * 3f64.sqrt() + 0.0055 * 3f64.powf(2.5) / (cv * cv));
+        let expected =
+            0.0055 * 3f64.powf(2.5) / (cv * cv) / (0.012 * 3f64.sqrt() + 0.0055 * 3f64.powf(2.5) / (cv * cv));
         assert!((hydrostatic_share(9.81, v, 0.96, 3.0) - expected).abs() < 1e-12);
         assert_eq!(hydrostatic_share(9.81, v, 0.96, 0.0), 0.0);
     }

@@ -141,7 +141,10 @@ mod tests {
             let op = d.balance(1025.0, va, 1.0);
             let absorbed = 2.0 * std::f64::consts::PI * op.n * op.torque;
             let delivered = 0.95 * d.engine.eval(op.engine_rpm);
-            assert!(op.at_rpm_limit || (absorbed / delivered - 1.0).abs() < 1e-10, "{va}: {op:?}");
+            assert!(
+                op.at_rpm_limit || (absorbed / delivered - 1.0).abs() < 1e-10,
+                "{va}: {op:?}"
+            );
             assert!(op.engine_rpm <= 6000.0 + 1e-9);
         }
     }

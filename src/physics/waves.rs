@@ -373,8 +373,7 @@ pub struct SeaSettings {
 impl Sea {
     /// The sea of `s` in water of `depth` (m).
     pub fn from_settings(s: &SeaSettings, depth: f64, g: f64) -> Result<Sea, String> {
-        let irregular =
-            |spectrum| Sea::irregular(spectrum, s.hs, s.tp, s.direction, s.components, s.seed, depth, g);
+        let irregular = |spectrum| Sea::irregular(spectrum, s.hs, s.tp, s.direction, s.components, s.seed, depth, g);
         match s.model {
             0 => Ok(Sea::calm(depth)),
             1 => Sea::regular(s.amplitude, s.period, s.direction, depth, g),

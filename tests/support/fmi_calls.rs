@@ -52,7 +52,13 @@ pub mod ffi {
     use marine_fmus::fmi2::exports::{fmi2CallbackFunctions, fmi2String};
     use std::ffi::{c_char, c_int, c_void, CStr};
 
-    extern "C" fn record(env: *mut c_void, _name: *const c_char, status: c_int, cat: *const c_char, msg: *const c_char) {
+    extern "C" fn record(
+        env: *mut c_void,
+        _name: *const c_char,
+        status: c_int,
+        cat: *const c_char,
+        msg: *const c_char,
+    ) {
         if env.is_null() || cat.is_null() || msg.is_null() {
             panic!("logger called with a null pointer");
         }
@@ -362,8 +368,16 @@ pub fn instantiate_good(model: usize) -> Inst {
 pub fn instantiate_logging(model: usize, logging_on: bool) -> Inst {
     let guid = guids()[model].clone();
     let id = MODELS[model].info.identifier;
-    make_instance(model, Some(&guid), Some(&good_uri(model)), Some("fuzz"), 1, true, logging_on)
-        .unwrap_or_else(|| panic!("{id}: fmi2Instantiate with the right GUID and resources failed"))
+    make_instance(
+        model,
+        Some(&guid),
+        Some(&good_uri(model)),
+        Some("fuzz"),
+        1,
+        true,
+        logging_on,
+    )
+    .unwrap_or_else(|| panic!("{id}: fmi2Instantiate with the right GUID and resources failed"))
 }
 
 // ---- the contract on one call ---------------------------------------------------------------------
@@ -371,7 +385,10 @@ pub fn instantiate_logging(model: usize, logging_on: bool) -> Inst {
 /// Checks a call's status and messages; `before` is the instance's state before the call.
 fn check(inst: &Inst, call: &str, status: c_int, before: &Option<Vec<u8>>) {
     let id = MODELS[inst.model].info.identifier;
-    assert!((0..=4).contains(&status), "{id} {call}: status {status} is not an fmi2Status");
+    assert!(
+        (0..=4).contains(&status),
+        "{id} {call}: status {status} is not an fmi2Status"
+    );
     let messages = std::mem::take(&mut *inst.messages.lock().unwrap());
     if std::env::var_os("FUZZ_TRACE").is_some() {
         eprintln!("{id} {call} -> {status} {:?}", messages.last().map(|m| &m.2));
@@ -432,7 +449,12 @@ impl World {
                 }
             };
             let st = fmi2FreeFMUstate(inst.c, &mut s);
-            assert_eq!(st, OK, "fmi2FreeFMUstate at teardown: {:?}", inst.messages.lock().unwrap());
+            assert_eq!(
+                st,
+                OK,
+                "fmi2FreeFMUstate at teardown: {:?}",
+                inst.messages.lock().unwrap()
+            );
             assert!(s.is_null());
         }
         for slot in &mut self.slots {
@@ -526,17 +548,26 @@ fn one_call(b: &mut Bytes, w: &mut World) {
         11 => {
             let vrs = inst.vrs(b, VarType::Integer);
             let xs: Vec<i32> = vrs.iter().map(|&vr| b.integer(inst.var(vr))).collect();
-            ("fmi2SetInteger", fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_ptr()))
+            (
+                "fmi2SetInteger",
+                fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_ptr()),
+            )
         }
         12 => {
             let vrs = inst.vrs(b, VarType::Integer);
             let mut xs = vec![0; vrs.len()];
-            ("fmi2GetInteger", fmi2GetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr()))
+            (
+                "fmi2GetInteger",
+                fmi2GetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr()),
+            )
         }
         13 => {
             let vrs = inst.vrs(b, VarType::Boolean);
             let xs: Vec<i32> = vrs.iter().map(|_| [0, 1, 2, -1][b.u8() as usize % 4]).collect();
-            ("fmi2SetBoolean", fmi2SetBoolean(c, vrs.as_ptr(), vrs.len(), xs.as_ptr()))
+            (
+                "fmi2SetBoolean",
+                fmi2SetBoolean(c, vrs.as_ptr(), vrs.len(), xs.as_ptr()),
+            )
         }
         14 => {
             let vrs = inst.vrs(b, VarType::Boolean);
@@ -554,7 +585,10 @@ fn one_call(b: &mut Bytes, w: &mut World) {
             if b.u8() == 255 && !ptrs.is_empty() {
                 ptrs[0] = std::ptr::null();
             }
-            ("fmi2SetString", fmi2SetString(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()))
+            (
+                "fmi2SetString",
+                fmi2SetString(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()),
+            )
         }
         16 => {
             let vrs = inst.vrs(b, VarType::String);
@@ -739,7 +773,10 @@ fn one_call(b: &mut Bytes, w: &mut World) {
             let ptrs: Vec<fmi2String> = cats.iter().map(|c| c.as_ptr()).collect();
             let on = b.u8() as c_int % 2;
             inst.discards_logged.set(false);
-            ("fmi2SetDebugLogging", fmi2SetDebugLogging(c, on, ptrs.len(), ptrs.as_ptr()))
+            (
+                "fmi2SetDebugLogging",
+                fmi2SetDebugLogging(c, on, ptrs.len(), ptrs.as_ptr()),
+            )
         }
         27 => {
             let s = match b.u8() % 4 {
@@ -794,7 +831,10 @@ fn after_step(inst: &Inst, status: c_int, t_before: f64) {
         let mut xs = vec![f64::NAN; vrs.len()];
         let s = fmi2GetReal(inst.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr());
         let msgs = std::mem::take(&mut *inst.messages.lock().unwrap());
-        assert_eq!(s, OK, "{id}: after fmi2DoStep answered fmi2OK, fmi2GetReal answered {s}: {msgs:?}");
+        assert_eq!(
+            s, OK,
+            "{id}: after fmi2DoStep answered fmi2OK, fmi2GetReal answered {s}: {msgs:?}"
+        );
         for (vr, x) in vrs.iter().zip(&xs) {
             assert!(x.is_finite(), "{id}: fmi2DoStep answered fmi2OK and left vr {vr} = {x}");
         }
@@ -851,13 +891,24 @@ fn instantiate(b: &mut Bytes, w: &mut World, k: usize) {
         && name.as_deref() == Some("fuzz")
         && fmu_type == 1;
     let expect_fail = guid.as_deref() != Some(right.as_str()) || name.as_deref() != Some("fuzz") || fmu_type != 1;
-    let made = make_instance(model, guid.as_deref(), uri.as_deref(), name.as_deref(), fmu_type, logger, logging_on);
+    let made = make_instance(
+        model,
+        guid.as_deref(),
+        uri.as_deref(),
+        name.as_deref(),
+        fmu_type,
+        logger,
+        logging_on,
+    );
     let id = MODELS[model].info.identifier;
     if expect_ok {
         assert!(made.is_some(), "{id}: fmi2Instantiate failed with the right arguments");
     }
     if expect_fail {
-        assert!(made.is_none(), "{id}: fmi2Instantiate accepted a wrong GUID, name or type");
+        assert!(
+            made.is_none(),
+            "{id}: fmi2Instantiate accepted a wrong GUID, name or type"
+        );
     }
     w.slots[k] = made;
 }
@@ -910,7 +961,10 @@ pub fn run_deserialize(data: &[u8]) {
             let before = inst.fingerprint();
             let s = fmi2GetReal(inst.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr());
             if s == OK {
-                assert!(xs.iter().all(|x| x.is_finite()), "non-finite output after a restored state");
+                assert!(
+                    xs.iter().all(|x| x.is_finite()),
+                    "non-finite output after a restored state"
+                );
             }
             check(&inst, "fmi2GetReal", s, &before);
         }

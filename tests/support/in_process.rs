@@ -20,7 +20,10 @@ pub fn cpu_seconds() -> f64 {
 /// The value reference of variable `name` of model `id`; panics if there is none.
 pub fn vr(id: &str, name: &str) -> u32 {
     let info = registry::by_identifier(id).unwrap().info;
-    info.variables.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no {name} in {id}")) as u32
+    info.variables
+        .iter()
+        .position(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no {name} in {id}")) as u32
 }
 
 /// Model `id` constructed without resources and initialised at t = 0 after `setup` has set its

@@ -60,7 +60,11 @@ pub struct Config {
 
 impl Config {
     pub fn read(v: &Values, curves: &Curves) -> Result<Config, String> {
-        let speeds = [v.real(TRIM_LIMIT_SPEED_1), v.real(TRIM_LIMIT_SPEED_2), v.real(TRIM_LIMIT_SPEED_3)];
+        let speeds = [
+            v.real(TRIM_LIMIT_SPEED_1),
+            v.real(TRIM_LIMIT_SPEED_2),
+            v.real(TRIM_LIMIT_SPEED_3),
+        ];
         let trims = [v.real(TRIM_LIMIT_1), v.real(TRIM_LIMIT_2), v.real(TRIM_LIMIT_3)];
         let trim_limit = Table1D::new(speeds.to_vec(), trims.to_vec())
             .map_err(|e| format!("catamaran: trim_limit_speed_1..3 must increase strictly ({e})"))?;

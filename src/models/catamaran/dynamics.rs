@@ -12,7 +12,8 @@ use super::config::Config;
 use crate::physics::friction::{ittc57, reynolds};
 use crate::physics::ground_effect::{channel_flow, leading_edge_suction};
 use crate::physics::planing::{
-    bottom_friction, chine_offset, flat_plate_wave_rise, hydrostatic_share, keel_wetted_length, planing_surface, transom_wetting,
+    bottom_friction, chine_offset, flat_plate_wave_rise, hydrostatic_share, keel_wetted_length, planing_surface,
+    transom_wetting,
 };
 use crate::physics::propeller::Operating;
 
@@ -36,7 +37,11 @@ pub struct Load {
 impl Load {
     /// Force (fx, fz) applied at (px, pz) from the CG, body axes.
     pub fn at(fx: f64, fz: f64, px: f64, pz: f64) -> Load {
-        Load { x: fx, z: fz, m: px * fz - pz * fx }
+        Load {
+            x: fx,
+            z: fz,
+            m: px * fz - pz * fx,
+        }
     }
     /// An earth-axes force (f1 forward, f3 up) at body point (px, pz), trim `x5`.
     pub fn earth_at(f1: f64, f3: f64, px: f64, pz: f64, x5: f64) -> Load {
@@ -53,14 +58,22 @@ impl Load {
 impl std::ops::Add for Load {
     type Output = Load;
     fn add(self, o: Load) -> Load {
-        Load { x: self.x + o.x, z: self.z + o.z, m: self.m + o.m }
+        Load {
+            x: self.x + o.x,
+            z: self.z + o.z,
+            m: self.m + o.m,
+        }
     }
 }
 
 impl std::ops::Mul<f64> for Load {
     type Output = Load;
     fn mul(self, k: f64) -> Load {
-        Load { x: self.x * k, z: self.z * k, m: self.m * k }
+        Load {
+            x: self.x * k,
+            z: self.z * k,
+            m: self.m * k,
+        }
     }
 }
 
@@ -116,19 +129,43 @@ pub fn sponsons(c: &Config, v: f64, x3: f64, x5: f64) -> (Load, Wetted) {
         let bw = b_hull * lk / xs;
         (0.0, bw, 0.5 * xs / b_hull, 0.5 * lk * bw / c.deadrise.cos(), true)
     };
-    let s = planing_surface(c.rho_water, c.nu_water, c.g, v.max(0.0), bw, x5, c.deadrise, lam, area, c.friction_allowance);
+    let s = planing_surface(
+        c.rho_water,
+        c.nu_water,
+        c.g,
+        v.max(0.0),
+        bw,
+        x5,
+        c.deadrise,
+        lam,
+        area,
+        c.friction_allowance,
+    );
     let lift = hulls * s.lift;
-    let fv = hulls * if v >= 0.0 { s.viscous } else { reverse_friction(c, v, lam * bw, area) };
+    let fv = hulls
+        * if v >= 0.0 {
+            s.viscous
+        } else {
+            reverse_friction(c, v, lam * bw, area)
+        };
     let normal = (lift + fv * x5.sin()) / x5.cos(); // Fig. 3: F_N cos x5 = F3H + Fv sin x5
-    // Viscous drag along the bottom, at the mean height of the wetted bottom above the keel.
+                                                    // Viscous drag along the bottom, at the mean height of the wetted bottom above the keel.
     let wetted_width = c.keel_to_chine * (lk / xs).min(1.0);
     let hv = c.vcg - 0.5 * wetted_width * c.deadrise.tan();
     let load = Load::at(0.0, normal, s.cp - c.lcg, -c.vcg) + Load::at(-fv, 0.0, 0.0, -hv); // eqs. (10)-(11)
-    // The transoms: what the water behind them pushes forward, at the keel's depth at the transom.
+                                                                                           // The transoms: what the water behind them pushes forward, at the keel's depth at the transom.
     let d = transom_draft(c, x3, x5);
     let pull = hydrostatic_pull(c, v, lift, bw, lam, x5, d);
     let transom = surge_only(pull + transom_drag(c, v, d, hulls * sponson_transom_area(c, d)), x5);
-    (load + transom, Wetted { keel: lk, chine: lc, beam: bw, dry_chine: dry })
+    (
+        load + transom,
+        Wetted {
+            keel: lk,
+            chine: lc,
+            beam: bw,
+            dry_chine: dry,
+        },
+    )
 }
 
 /// Friction (N, aft positive as the paper's Fv) of a bottom of wetted `length` and `area` in
@@ -228,8 +265,23 @@ pub fn wetted_wing(c: &Config, v_water: f64, z_te: f64, x5: f64) -> (Load, f64) 
     let lam_i = if th > 0.0 { -z_te / th.sin() / l } else { c.chord / l };
     let lam = flat_plate_wave_rise(lam_i).min(c.chord / l); // eq. (15)
     let lw = lam * l;
-    let p = planing_surface(c.rho_water, c.nu_water, c.g, v_water.max(0.0), l, th, 0.0, lam, lw * l, c.friction_allowance);
-    let fv = if v_water >= 0.0 { p.viscous } else { reverse_friction(c, v_water, lw, lw * l) };
+    let p = planing_surface(
+        c.rho_water,
+        c.nu_water,
+        c.g,
+        v_water.max(0.0),
+        l,
+        th,
+        0.0,
+        lam,
+        lw * l,
+        c.friction_allowance,
+    );
+    let fv = if v_water >= 0.0 {
+        p.viscous
+    } else {
+        reverse_friction(c, v_water, lw, lw * l)
+    };
     let normal = (p.lift + fv * th.sin()) / th.cos();
     let water = ceiling_normal(c, normal, p.cp) + ceiling_tangent(c, -fv, p.cp);
     // The tunnel's part of the transom, above the trailing edge, -z_te deep.
@@ -265,12 +317,26 @@ pub fn tunnel(c: &Config, v_air: f64, x3: f64, x5: f64, z_te: f64, start: f64) -
         let s = xi * c.incidence.cos();
         (x3 + (s - c.lcg) * x5.sin() - c.vcg * x5.cos()).max(0.0) // keel height at station s
     };
-    let f = channel_flow(c.rho_air, u, c.chord, c.span, c.gap_discharge, c.channel_steps, start, &gap, &endplate);
+    let f = channel_flow(
+        c.rho_air,
+        u,
+        c.chord,
+        c.span,
+        c.gap_discharge,
+        c.channel_steps,
+        start,
+        &gap,
+        &endplate,
+    );
     let (s, co) = c.incidence.sin_cos();
     let normal = c.span * f.pressure_integral;
     // Moment of the pressure: arm of the ceiling point xi about the CG for a normal force.
     let arm0 = -c.lcg * co + (c.te_height - c.vcg) * s;
-    let pressure = Load { x: -normal * s, z: normal * co, m: c.span * (f.pressure_moment + arm0 * f.pressure_integral) };
+    let pressure = Load {
+        x: -normal * s,
+        z: normal * co,
+        m: c.span * (f.pressure_moment + arm0 * f.pressure_integral),
+    };
     let suction = leading_edge_suction(c.rho_air, u, f.inlet_velocity, f.inlet_gap, c.span, c.suction_factor);
     pressure + ceiling_tangent(c, suction, c.chord) + ceiling_tangent(c, -tunnel_friction(c, u), 0.5 * c.chord)
 }
@@ -299,7 +365,13 @@ pub fn propulsion(c: &Config, inp: &Inputs, v_water: f64, x5: f64) -> (Load, Loa
     let (px, pz) = (-(c.lcg + c.propeller_aft), -(c.vcg + c.propeller_below));
     let thrust = Load::at(t * phi.cos(), t * phi.sin(), px, pz) * c.drives;
     let q = 0.5 * c.rho_water * v_water * v_water.abs();
-    let drag = Load::earth_at(-q * c.drive_drag_area, q.abs() * c.drive_lift_area, px, -(c.vcg + c.drive_below), x5);
+    let drag = Load::earth_at(
+        -q * c.drive_drag_area,
+        q.abs() * c.drive_lift_area,
+        px,
+        -(c.vcg + c.drive_below),
+        x5,
+    );
     (thrust, drag * c.drives, op)
 }
 
@@ -308,7 +380,11 @@ pub fn forces(c: &Config, inp: &Inputs, u: f64, x3: f64, x5: f64) -> Forces {
     let (vw, va) = (u - inp.current, u - inp.wind);
     let (hull, wetted) = sponsons(c, vw, x3, x5);
     let z_te = trailing_edge_height(c, x3, x5);
-    let (wing_water, wing_len) = if z_te < 0.0 { wetted_wing(c, vw, z_te, x5) } else { (Load::default(), 0.0) };
+    let (wing_water, wing_len) = if z_te < 0.0 {
+        wetted_wing(c, vw, z_te, x5)
+    } else {
+        (Load::default(), 0.0)
+    };
     let wing_air = tunnel(c, va, x3, x5, z_te, wing_len);
     let (thrust, drive, propeller) = propulsion(c, inp, vw, x5);
     Forces {

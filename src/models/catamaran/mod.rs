@@ -68,7 +68,10 @@ fn load_curves(resources: Option<&Path>) -> Result<Curves, String> {
 }
 
 pub fn construct(resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
-    Ok(Box::new(Catamaran { curves: Arc::new(load_curves(resources)?), run: None }))
+    Ok(Box::new(Catamaran {
+        curves: Arc::new(load_curves(resources)?),
+        run: None,
+    }))
 }
 
 pub fn read_inputs(v: &Values) -> Inputs {
@@ -102,8 +105,19 @@ impl State {
     fn to_vec(self) -> Vec<f64> {
         let i = self.inputs;
         vec![
-            self.u, self.x3, self.x5, self.acceleration, self.distance, i.drive_angle, i.throttle, i.current, i.wind,
-            self.steps as f64, self.iterations as f64, self.residual, 1.0,
+            self.u,
+            self.x3,
+            self.x5,
+            self.acceleration,
+            self.distance,
+            i.drive_angle,
+            i.throttle,
+            i.current,
+            i.wind,
+            self.steps as f64,
+            self.iterations as f64,
+            self.residual,
+            1.0,
         ]
     }
     fn from_slice(s: &[f64]) -> Option<State> {
@@ -117,7 +131,12 @@ impl State {
             x5: s[2],
             acceleration: s[3],
             distance: s[4],
-            inputs: Inputs { drive_angle: s[5], throttle: s[6], current: s[7], wind: s[8] },
+            inputs: Inputs {
+                drive_angle: s[5],
+                throttle: s[6],
+                current: s[7],
+                wind: s[8],
+            },
             steps: count(s[9])?,
             iterations: count(s[10])?,
             residual: s[11],
@@ -148,7 +167,11 @@ fn problem(c: &Config) -> NewtonProblem {
 }
 
 fn options(c: &Config) -> NewtonOptions {
-    NewtonOptions { tol: c.newton_tolerance, max_iterations: 60, ..Default::default() }
+    NewtonOptions {
+        tol: c.newton_tolerance,
+        max_iterations: 60,
+        ..Default::default()
+    }
 }
 
 /// The quasi-static attitude (x3, x5) at speed `u`, eqs. (18)-(19), from deterministic starting
@@ -180,7 +203,9 @@ pub fn equilibrium(c: &Config, inp: &Inputs, u: f64) -> Result<(f64, f64, usize)
             last = r.reason;
         }
     }
-    Err(format!("no quasi-static heave and trim at speed {u} m/s from any starting point ({last})"))
+    Err(format!(
+        "no quasi-static heave and trim at speed {u} m/s from any starting point ({last})"
+    ))
 }
 
 impl Run {
@@ -270,7 +295,10 @@ impl Run {
             (RESIDUAL, s.residual),
         ];
         if let Some((vr, x)) = outputs.iter().find(|(_, x)| !x.is_finite()) {
-            return Err(format!("catamaran: output {} is {x} at speed {} m/s, heave {} m, trim {} rad", VARIABLES[*vr as usize].name, s.u, s.x3, s.x5));
+            return Err(format!(
+                "catamaran: output {} is {x} at speed {} m/s, heave {} m, trim {} rad",
+                VARIABLES[*vr as usize].name, s.u, s.x3, s.x5
+            ));
         }
         for (vr, x) in outputs {
             v.set_real(vr, x);
@@ -301,7 +329,10 @@ impl Model for Catamaran {
             iterations: iterations as u64,
             ..Default::default()
         };
-        log.info(format!("start at {u} m/s: heave {x3:.4} m, trim {:.3} deg", x5.to_degrees()));
+        log.info(format!(
+            "start at {u} m/s: heave {x3:.4} m, trim {:.3} deg",
+            x5.to_degrees()
+        ));
         let run = Run { cfg, state };
         run.write_outputs(v)?;
         self.run = Some(run);
@@ -314,7 +345,10 @@ impl Model for Catamaran {
     }
 
     fn step(&mut self, v: &mut Values, t: f64, h: f64, log: &mut Log) -> Result<(), StepError> {
-        let run = self.run.as_mut().ok_or_else(|| StepError::Error("catamaran: step before initialisation".into()))?;
+        let run = self
+            .run
+            .as_mut()
+            .ok_or_else(|| StepError::Error("catamaran: step before initialisation".into()))?;
         let inp = read_inputs(v);
         let n = (h / v.real(TIME_STEP) * (1.0 - 1e-12)).ceil().max(1.0);
         if n > MAX_ATTEMPTS_PER_CALL as f64 {
@@ -341,13 +375,25 @@ impl Model for Catamaran {
         let after = run.forces();
         let s = run.state;
         if before.trailing_edge_height < 0.0 && after.trailing_edge_height >= 0.0 {
-            log.info(format!("t = {:.2} s: the wing's trailing edge clears the water at {:.1} kn", t + h, s.u / 0.514444));
+            log.info(format!(
+                "t = {:.2} s: the wing's trailing edge clears the water at {:.1} kn",
+                t + h,
+                s.u / 0.514444
+            ));
         }
         if !before.wetted.dry_chine && after.wetted.dry_chine {
-            log.info(format!("t = {:.2} s: the chines dry at {:.1} kn", t + h, s.u / 0.514444));
+            log.info(format!(
+                "t = {:.2} s: the chines dry at {:.1} kn",
+                t + h,
+                s.u / 0.514444
+            ));
         }
         if after.wetted.keel > run.cfg.length_overall && before.wetted.keel <= run.cfg.length_overall {
-            log.warning(format!("t = {:.2} s: keel wetted length {:.2} m beyond the hull's length: bow immersion is outside the model", t + h, after.wetted.keel));
+            log.warning(format!(
+                "t = {:.2} s: keel wetted length {:.2} m beyond the hull's length: bow immersion is outside the model",
+                t + h,
+                after.wetted.keel
+            ));
         }
         Ok(())
     }
@@ -361,7 +407,8 @@ impl Model for Catamaran {
             self.run = None;
             return Ok(());
         }
-        let state = State::from_slice(s).ok_or_else(|| format!("catamaran expects {STATE_LEN} finite internal numbers, got {}", s.len()))?;
+        let state = State::from_slice(s)
+            .ok_or_else(|| format!("catamaran expects {STATE_LEN} finite internal numbers, got {}", s.len()))?;
         let cfg = Config::read(v, &self.curves)?;
         self.run = Some(Run { cfg, state });
         Ok(())

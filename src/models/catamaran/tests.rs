@@ -30,10 +30,21 @@ fn the_start_is_in_equilibrium_and_heave_and_trim_balance_at_every_step() {
         m.step(&mut v, k as f64 * 0.05, 0.05, &mut Log::default()).unwrap();
         let (u, x3, x5) = (v.real(SPEED), v.real(HEAVE), v.real(TRIM));
         let [_, f3, f5] = forces(&cfg, &inp, u, x3, x5).total(x5);
-        assert!((f3 - cfg.weight()).abs() < 1e-6 * cfg.weight(), "heave residual {} at step {k}", f3 - cfg.weight());
-        assert!(f5.abs() < 1e-6 * cfg.weight() * cfg.lcg, "pitch residual {f5} at step {k}");
+        assert!(
+            (f3 - cfg.weight()).abs() < 1e-6 * cfg.weight(),
+            "heave residual {} at step {k}",
+            f3 - cfg.weight()
+        );
+        assert!(
+            f5.abs() < 1e-6 * cfg.weight() * cfg.lcg,
+            "pitch residual {f5} at step {k}"
+        );
     }
-    assert!(v.real(SPEED) > 40.0 * KN, "10 s at full throttle: {} kn", v.real(SPEED) / KN);
+    assert!(
+        v.real(SPEED) > 40.0 * KN,
+        "10 s at full throttle: {} kn",
+        v.real(SPEED) / KN
+    );
 }
 
 #[test]
@@ -91,7 +102,10 @@ fn the_regimes_change_in_the_papers_order() {
             dried = Some(t);
         }
     }
-    let (c, d) = (cleared.expect("the trailing edge clears"), dried.expect("the chines dry"));
+    let (c, d) = (
+        cleared.expect("the trailing edge clears"),
+        dried.expect("the chines dry"),
+    );
     assert!(c < d, "{c} {d}");
     assert_eq!(v.real(CHINE_WETTED_LENGTH), 0.0);
     assert!(v.real(WETTED_BEAM) < 0.96);
@@ -124,7 +138,10 @@ fn an_impossible_craft_is_refused_with_a_message() {
 #[test]
 fn a_step_that_cannot_converge_is_a_discard_and_changes_nothing() {
     let mut v = values(&[]);
-    let mut m = Catamaran { curves: Arc::new(load_curves(None).unwrap()), run: None };
+    let mut m = Catamaran {
+        curves: Arc::new(load_curves(None).unwrap()),
+        run: None,
+    };
     m.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
     for k in 0..20 {
         m.step(&mut v, k as f64 * 0.05, 0.05, &mut Log::default()).unwrap();
@@ -135,7 +152,10 @@ fn a_step_that_cannot_converge_is_a_discard_and_changes_nothing() {
     let before = m.save_state();
     match m.step(&mut v, 1.0, 0.05, &mut Log::default()) {
         Err(StepError::Discard(msg)) => {
-            assert!(msg.contains("no converged step of eq. (20) at t = 1.0000 s") && msg.contains("speed"), "{msg}")
+            assert!(
+                msg.contains("no converged step of eq. (20) at t = 1.0000 s") && msg.contains("speed"),
+                "{msg}"
+            )
         }
         other => panic!("{other:?}"),
     }
@@ -155,7 +175,11 @@ fn every_speed_angle_and_throttle_steps_or_discards_and_no_output_is_nan() {
     for u_kn in [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 75.0, 90.0, 105.0, 115.0] {
         for angle in [-10.0, -5.0, 0.0, 5.0] {
             for throttle in [0.0, 0.3, 1.0] {
-                let mut v = values(&[(SPEED_START, u_kn * KN), (DRIVE_ANGLE, f64::to_radians(angle)), (THROTTLE, throttle)]);
+                let mut v = values(&[
+                    (SPEED_START, u_kn * KN),
+                    (DRIVE_ANGLE, f64::to_radians(angle)),
+                    (THROTTLE, throttle),
+                ]);
                 let mut m = construct(None).unwrap();
                 if let Err(e) = m.initialize(&mut v, 0.0, &mut Log::default()) {
                     failures.push(format!("init {u_kn} kn {angle} deg {throttle}: {e}"));
@@ -189,7 +213,10 @@ fn a_communication_step_too_long_to_compute_is_discarded_at_once() {
     let (mut m, mut v) = fresh(&[]);
     let before = m.save_state();
     match m.step(&mut v, 0.0, 1e9, &mut Log::default()) {
-        Err(StepError::Discard(e)) => assert!(e.contains("needs 2.000e10 internal steps of time_step = 0.05 s, more than 100000"), "{e}"),
+        Err(StepError::Discard(e)) => assert!(
+            e.contains("needs 2.000e10 internal steps of time_step = 0.05 s, more than 100000"),
+            "{e}"
+        ),
         other => panic!("{:?}", other.err()),
     }
     assert_eq!(m.save_state(), before);
@@ -200,7 +227,8 @@ fn speeds(m: &mut Box<dyn Model>, v: &mut Values, seconds: f64) -> Vec<f64> {
     let n = (seconds / 0.05).round() as usize;
     (0..n)
         .map(|k| {
-            m.step(v, k as f64 * 0.05, 0.05, &mut Log::default()).unwrap_or_else(|e| panic!("step {k}: {e:?}"));
+            m.step(v, k as f64 * 0.05, 0.05, &mut Log::default())
+                .unwrap_or_else(|e| panic!("step {k}: {e:?}"));
             v.real(SPEED)
         })
         .collect()
@@ -230,9 +258,19 @@ fn with_no_thrust_the_craft_drifts_to_the_currents_speed_and_stops_relative_to_t
         let u = speeds(&mut m, &mut v, 60.0);
         let towards = |a: f64, b: f64| (b - a) * current.signum() >= -1e-12;
         assert!(u.windows(2).all(|w| towards(w[0], w[1])), "{current}: not monotone");
-        assert!(u.iter().all(|x| x.abs() <= current.abs() + 1e-9), "{current}: overshoots");
-        assert!((u[1199] - current).abs() < 0.1 * current.abs(), "{current}: speed {} at 60 s", u[1199]);
-        assert!((u[599] - current).abs() > (u[1199] - current).abs(), "{current}: still approaching");
+        assert!(
+            u.iter().all(|x| x.abs() <= current.abs() + 1e-9),
+            "{current}: overshoots"
+        );
+        assert!(
+            (u[1199] - current).abs() < 0.1 * current.abs(),
+            "{current}: speed {} at 60 s",
+            u[1199]
+        );
+        assert!(
+            (u[599] - current).abs() > (u[1199] - current).abs(),
+            "{current}: still approaching"
+        );
     }
 }
 
@@ -271,7 +309,11 @@ fn reverse_relative_flow_drags_against_the_relative_motion() {
     let v = values(&[(THROTTLE, 0.0)]);
     let cfg = Config::read(&v, &load_curves(None).unwrap()).unwrap();
     let f1 = |current: f64, wind: f64| {
-        let inp = Inputs { current, wind, ..read_inputs(&v) };
+        let inp = Inputs {
+            current,
+            wind,
+            ..read_inputs(&v)
+        };
         let (x3, x5, _) = equilibrium(&cfg, &inp, 0.0).unwrap();
         let f = forces(&cfg, &inp, 0.0, x3, x5);
         (f.hydro.earth(x5)[0], f.aero.earth(x5)[0])
@@ -289,8 +331,14 @@ fn reverse_relative_flow_drags_against_the_relative_motion() {
     assert!((5e3..15e3).contains(&f3), "{f3}");
     // Without the transoms' bluff drag the bottoms' friction alone still pushes forward (measured
     // 0.30 kN; with its sign flipped the bluff drag hides it from the drift tests).
-    let friction_only = Config { transom_reverse_drag: 0.0, ..cfg.clone() };
-    let inp = Inputs { current: 3.0, ..read_inputs(&v) };
+    let friction_only = Config {
+        transom_reverse_drag: 0.0,
+        ..cfg.clone()
+    };
+    let inp = Inputs {
+        current: 3.0,
+        ..read_inputs(&v)
+    };
     let (x3, x5, _) = equilibrium(&friction_only, &inp, 0.0).unwrap();
     let f = forces(&friction_only, &inp, 0.0, x3, x5).hydro.earth(x5)[0];
     assert!(f > 0.0 && f < 0.1 * f3, "{f}");
@@ -303,17 +351,38 @@ fn a_step_across_the_wing_trailing_edges_clearing_converges() {
     // friction on the first millimetre of wetted wing (D ~ sqrt(L)) this step was discarded
     // ("no descent along the Newton direction", residual 3e-7) even with the step halved 3 times.
     let (mut m, mut v) = fresh(&[]);
-    let inp = Inputs { drive_angle: -0.06954221615545485, throttle: 0.28653941736520405, current: 5.664894900209099, wind: -5.439060190550472 };
-    let state = State { u: 25.16620689709055, x3: 0.7684860055521879, x5: 0.1055045555749921, acceleration: -0.10073879346094827, inputs: inp, ..Default::default() };
+    let inp = Inputs {
+        drive_angle: -0.06954221615545485,
+        throttle: 0.28653941736520405,
+        current: 5.664894900209099,
+        wind: -5.439060190550472,
+    };
+    let state = State {
+        u: 25.16620689709055,
+        x3: 0.7684860055521879,
+        x5: 0.1055045555749921,
+        acceleration: -0.10073879346094827,
+        inputs: inp,
+        ..Default::default()
+    };
     m.restore_state(&v, true, &state.to_vec()).unwrap();
-    for (vr, x) in [(DRIVE_ANGLE, inp.drive_angle), (THROTTLE, inp.throttle), (CURRENT_X, inp.current), (WIND_X, inp.wind)] {
+    for (vr, x) in [
+        (DRIVE_ANGLE, inp.drive_angle),
+        (THROTTLE, inp.throttle),
+        (CURRENT_X, inp.current),
+        (WIND_X, inp.wind),
+    ] {
         v.set_real(vr, x);
     }
     let mut heights = Vec::new();
     for k in 0..4 {
-        m.step(&mut v, k as f64 * 0.05, 0.05, &mut Log::default()).unwrap_or_else(|e| panic!("step {k}: {e:?}"));
+        m.step(&mut v, k as f64 * 0.05, 0.05, &mut Log::default())
+            .unwrap_or_else(|e| panic!("step {k}: {e:?}"));
         heights.push(v.real(TRAILING_EDGE_HEIGHT));
     }
     // Measured: the first step lands 7e-8 m under water (the kink), then the trailing edge dips.
-    assert!(heights[0].abs() < 1e-6 && heights.windows(2).all(|w| w[1] < w[0]) && heights[3] < -5e-5, "{heights:?}");
+    assert!(
+        heights[0].abs() < 1e-6 && heights.windows(2).all(|w| w[1] < w[0]) && heights[3] < -5e-5,
+        "{heights:?}"
+    );
 }

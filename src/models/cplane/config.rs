@@ -103,7 +103,11 @@ impl Config {
         // Positions relative to the CG from positions relative to the reference point R.
         let cg = Vector3::new(len(CG_X), 0.0, len(CG_Z));
         let at = |x: f64, y: f64, z: f64| Vector3::new(x, y, z) - cg;
-        let (plate_n, plate_t, transition) = (v.real(FLAT_PLATE_NORMAL), v.real(FLAT_PLATE_TANGENTIAL), v.real(STALL_TRANSITION));
+        let (plate_n, plate_t, transition) = (
+            v.real(FLAT_PLATE_NORMAL),
+            v.real(FLAT_PLATE_TANGENTIAL),
+            v.real(STALL_TRANSITION),
+        );
         let foil = |span: f64, chord: f64, area_share: f64, pos: Vector3<f64>, incidence: f64| Foil {
             position: pos,
             geometry: FoilGeometry {

@@ -65,7 +65,10 @@ fn load_tables(resources: Option<&Path>) -> Result<Arc<Tables>, String> {
             None => Ok(fallback.to_string()),
         }
     };
-    let (foil, rotor) = (read("foil_naca65618.csv", FOIL_CSV)?, read("rotor_performance.csv", ROTOR_CSV)?);
+    let (foil, rotor) = (
+        read("foil_naca65618.csv", FOIL_CSV)?,
+        read("rotor_performance.csv", ROTOR_CSV)?,
+    );
     // A poisoned lock only means another thread panicked while holding it: the entry is whole.
     let mut last = LAST.lock().unwrap_or_else(|e| e.into_inner());
     if let Some((f, r, tables)) = last.as_ref() {
@@ -107,7 +110,10 @@ pub fn read_inputs(v: &Values) -> Inputs {
         (0.0, 0.0)
     };
     Inputs {
-        wingtips: [v.real(DELTA_WINGTIP_PORT) + tips, v.real(DELTA_WINGTIP_STARBOARD) + tips],
+        wingtips: [
+            v.real(DELTA_WINGTIP_PORT) + tips,
+            v.real(DELTA_WINGTIP_STARBOARD) + tips,
+        ],
         canard: v.real(DELTA_CANARD) + canard,
         rotor_pitch: [v.real(PITCH_ROTOR_PORT), v.real(PITCH_ROTOR_STARBOARD)],
         feathered: [v.boolean(FEATHERED_PORT), v.boolean(FEATHERED_STARBOARD)],
@@ -138,7 +144,9 @@ pub struct CPlane {
 
 impl CPlane {
     fn cfg(&self) -> Result<&Config, String> {
-        self.cfg.as_ref().ok_or_else(|| "cplane: used before initialisation".to_string())
+        self.cfg
+            .as_ref()
+            .ok_or_else(|| "cplane: used before initialisation".to_string())
     }
 
     /// The state as plain floats into the outputs, variable by variable.
@@ -208,7 +216,8 @@ impl CPlane {
 }
 
 fn state_of(x: &[f64]) -> Result<&State, String> {
-    x.try_into().map_err(|_| format!("cplane: {N} states expected, got {}", x.len()))
+    x.try_into()
+        .map_err(|_| format!("cplane: {N} states expected, got {}", x.len()))
 }
 
 impl ContinuousModel for CPlane {

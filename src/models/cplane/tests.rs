@@ -37,8 +37,14 @@ fn active_trims(setup: impl FnOnce(&mut Values)) -> Vec<(f64, f64)> {
 #[test]
 fn active_mode_trims_match_the_paper_within_bands() {
     for (&(h, tips, canard), (ours_tips, ours_canard)) in PAPER_TRIMS.iter().zip(active_trims(|_| {})) {
-        assert!((ours_tips - tips).abs() < 1.5, "H {h}: wingtips {ours_tips:.2} vs paper {tips}");
-        assert!((ours_canard - canard).abs() < 0.6, "H {h}: canard {ours_canard:.2} vs paper {canard}");
+        assert!(
+            (ours_tips - tips).abs() < 1.5,
+            "H {h}: wingtips {ours_tips:.2} vs paper {tips}"
+        );
+        assert!(
+            (ours_canard - canard).abs() < 0.6,
+            "H {h}: canard {ours_canard:.2} vs paper {canard}"
+        );
     }
 }
 
@@ -48,7 +54,10 @@ fn active_mode_trims_match_the_paper_within_bands() {
 #[test]
 fn both_trims_rise_with_height_as_in_the_paper() {
     let trims = active_trims(|_| {});
-    assert!(trims.windows(2).all(|w| w[1].0 > w[0].0 && w[1].1 > w[0].1), "{trims:?}");
+    assert!(
+        trims.windows(2).all(|w| w[1].0 > w[0].0 && w[1].1 > w[0].1),
+        "{trims:?}"
+    );
     let (tips, canard) = (trims[3].0 - trims[0].0, trims[3].1 - trims[0].1);
     assert!((10.0..16.0).contains(&tips), "wingtips rise {tips:.2} deg (paper 13)");
     assert!((2.0..4.0).contains(&canard), "canard rises {canard:.2} deg (paper 3)");
@@ -59,7 +68,10 @@ fn both_trims_rise_with_height_as_in_the_paper() {
 #[test]
 fn the_canard_trend_follows_where_the_wingtips_lift_acts() {
     let ahead = active_trims(|v| v.set_real(WINGTIP_X, 0.0));
-    assert!(ahead[3].1 < ahead[0].1, "tips' lift ahead of the attachment: canard falls, {ahead:?}");
+    assert!(
+        ahead[3].1 < ahead[0].1,
+        "tips' lift ahead of the attachment: canard falls, {ahead:?}"
+    );
     let behind = active_trims(|_| {});
     assert!(behind[3].1 > behind[0].1 + 1.0, "{behind:?}");
 }
@@ -165,7 +177,10 @@ fn a_surfacing_c_plane_floats_at_the_surface() {
     assert!(v.boolean(SURFACED), "height {height}");
     assert!(height > 4.8 && height < 5.5 + 0.5, "height {height}");
     assert!(plane.save_state().iter().all(|x| x.is_finite()));
-    assert!(log.messages.iter().any(|m| matches!(m, crate::model::Message::Info(t) if t.contains("reaches the surface"))));
+    assert!(log
+        .messages
+        .iter()
+        .any(|m| matches!(m, crate::model::Message::Info(t) if t.contains("reaches the surface"))));
 }
 
 #[test]
@@ -243,11 +258,18 @@ fn without_a_free_surface_nothing_changes_above_the_water_line_but_the_flags() {
     let (deep, high, d) = lifted_above_the_surface(false);
     assert_eq!(deep, high, "water all the way up");
     assert!(d.surfaced && d.blades_surfaced, "surfacing is still reported");
-    assert_eq!(d.highest_part, Some("rotor blades"), "the blade tips are the highest part");
+    assert_eq!(
+        d.highest_part,
+        Some("rotor blades"),
+        "the blade tips are the highest part"
+    );
     let (deep, high, d) = lifted_above_the_surface(true);
     assert!(d.surfaced && d.blades_surfaced);
     let lost = (high[dynamics::ix::U] - deep[dynamics::ix::U]).abs();
-    assert!(lost > 1e-3, "with the surface the blades lose thrust and the C-Plane its balance: {lost}");
+    assert!(
+        lost > 1e-3,
+        "with the surface the blades lose thrust and the C-Plane its balance: {lost}"
+    );
 }
 
 /// Runs `seconds` of 1 s steps from the trim at 5.0 m, its deflection inputs left as set by `setup`.
@@ -273,7 +295,10 @@ fn deflections_from_trim_hold_a_start_away_from_4_m() {
             v.set_real(vr, 0.0);
         }
     });
-    assert!((h - 5.0).abs() < 1e-3 && theta.abs() < 1e-4, "height {h}, pitch {theta}");
+    assert!(
+        (h - 5.0).abs() < 1e-3 && theta.abs() < 1e-4,
+        "height {h}, pitch {theta}"
+    );
     // The inputs' defaults are the 4.0 m trim: used as they are, the C-Plane leaves 5.0 m at once.
     let (h, _) = height_after(60, |_| {});
     assert!(h < 4.9, "height {h}");
@@ -291,7 +316,11 @@ fn test1_start(setup: impl Fn(&mut Values)) -> (Vec<f64>, f64) {
     setup(&mut v);
     let mut plane = construct(None).unwrap();
     plane.initialize(&mut v, 0.0, &mut Log::default()).unwrap();
-    for (vr, value) in [(DELTA_WINGTIP_PORT, tips), (DELTA_WINGTIP_STARBOARD, tips), (DELTA_CANARD, canard)] {
+    for (vr, value) in [
+        (DELTA_WINGTIP_PORT, tips),
+        (DELTA_WINGTIP_STARBOARD, tips),
+        (DELTA_CANARD, canard),
+    ] {
         v.set_real(vr, value);
     }
     let mut log = Log::default();
@@ -321,7 +350,16 @@ fn the_default_integrator_is_as_accurate_as_the_previous_one_for_fewer_calls() {
         v.set_real(RTOL, 1e-6);
         v.set_real(ATOL, 1e-7);
     });
-    eprintln!("default: {:e} m, {ours_calls} calls; previous: {:e} m, {previous_calls} calls", error(&ours), error(&previous));
-    assert!(error(&ours) < 1.25 * error(&previous) && error(&ours) < 5e-8, "{:e} vs {:e}", error(&ours), error(&previous));
+    eprintln!(
+        "default: {:e} m, {ours_calls} calls; previous: {:e} m, {previous_calls} calls",
+        error(&ours),
+        error(&previous)
+    );
+    assert!(
+        error(&ours) < 1.25 * error(&previous) && error(&ours) < 5e-8,
+        "{:e} vs {:e}",
+        error(&ours),
+        error(&previous)
+    );
     assert!(ours_calls < 0.9 * previous_calls, "{ours_calls} vs {previous_calls}");
 }

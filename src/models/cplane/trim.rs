@@ -13,10 +13,10 @@
 //! q') for (X, wingtip, canard). The root is the same; the search no longer fights the stiffness.
 
 use super::config::Config;
-use crate::numerics::newton;
 use super::dynamics::ix::{EULER, OMEGA, POS, U, YOKE_POS, YOKE_VEL};
 use super::dynamics::{derivatives, Inputs, State, N};
 use crate::numerics::linalg::{eigenvalues, jacobian_central, levenberg_marquardt, LeastSquaresOptions};
+use crate::numerics::newton;
 use nalgebra::{Complex, DMatrix};
 
 /// Deflections the equilibrium search may try (rad): beyond them the foils are stalled and the
@@ -146,10 +146,18 @@ fn hang_yoke(cfg: &Config, inputs: &Inputs, x: &mut State, tension: f64) -> Resu
         upper: vec![f64::INFINITY; 2],
     };
     // Differences of 1e-9 (m, rad): the cables are stiff, and at low tension a longer probe slackens one.
-    let options = newton::NewtonOptions { tol: 1e-11, max_iterations: 60, fd_step: 1e-9, min_damping: 1e-12 };
+    let options = newton::NewtonOptions {
+        tol: 1e-11,
+        max_iterations: 60,
+        fd_step: 1e-9,
+        min_damping: 1e-12,
+    };
     let outcome = newton::solve(&mut force, &p, &problem, &options);
     if !outcome.residual.is_finite() {
-        return Err(format!("yoke balance: {} (a cable is slack at the first guess of the yoke)", outcome.reason));
+        return Err(format!(
+            "yoke balance: {} (a cable is slack at the first guess of the yoke)",
+            outcome.reason
+        ));
     }
     // Not converged is as good as it gets here: the outer residual says how good.
     force(&outcome.x, &mut [0.0; 2])?;

@@ -202,7 +202,11 @@ impl Config {
             legs_follow_foils: v.boolean(LEGS_FOLLOW_FOILS),
             foil_tips_up: v.boolean(FOIL_TIPS_UP),
             leg_load_on_hinge: v.boolean(LEG_LOAD_ON_HINGE),
-            wetted_chord: if v.integer(WETTED_CHORD) == 1 { WettedChord::SpanStrips } else { WettedChord::MidSpan },
+            wetted_chord: if v.integer(WETTED_CHORD) == 1 {
+                WettedChord::SpanStrips
+            } else {
+                WettedChord::MidSpan
+            },
             nominal_foil,
             nominal_rudder,
             sea,

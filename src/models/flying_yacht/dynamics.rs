@@ -202,8 +202,9 @@ pub fn deflection_acceleration(
     control: f64,
     load: f64,
 ) -> f64 {
-    let force =
-        control + load + end_stop_force(cfg, delta_max, delta, arm) - cfg.damping * arm * rate - cfg.stiffness * arm * delta;
+    let force = control + load + end_stop_force(cfg, delta_max, delta, arm)
+        - cfg.damping * arm * rate
+        - cfg.stiffness * arm * delta;
     force / (mass * arm)
 }
 
@@ -279,7 +280,13 @@ pub fn placement(cfg: &Config, c: &Component, frame: &Frame, t: f64) -> Placemen
     let sea = &cfg.sea;
     // Depth below the local surface (eq. 35); calm water has no elevation to add.
     let im = if sea.is_calm() {
-        immersion_with(&Config::shape(c), origin_earth, &to_earth, &mut |p: Vector3<f64>| p.z, cfg.wetted_chord)
+        immersion_with(
+            &Config::shape(c),
+            origin_earth,
+            &to_earth,
+            &mut |p: Vector3<f64>| p.z,
+            cfg.wetted_chord,
+        )
     } else {
         immersion_with(
             &Config::shape(c),
@@ -294,7 +301,14 @@ pub fn placement(cfg: &Config, c: &Component, frame: &Frame, t: f64) -> Placemen
 
 /// Component `c`'s hydrodynamic force (eqs. 7-8, 12, 21-27), buoyancy (3, 6) and thrust (4), placed
 /// by `pl`, at time t (s).
-pub fn contribution(cfg: &Config, inputs: &Inputs, c: &Component, frame: &Frame, pl: &Placement, t: f64) -> Contribution {
+pub fn contribution(
+    cfg: &Config,
+    inputs: &Inputs,
+    c: &Component,
+    frame: &Frame,
+    pl: &Placement,
+    t: f64,
+) -> Contribution {
     let (vel, omega, pos) = (frame.vel, frame.omega, frame.pos);
     let (body_to_earth, earth_to_body) = (&frame.body_to_earth, &frame.earth_to_body);
     let (r_i, to_body, ga, im) = (&pl.r_i, &pl.to_body, pl.ga, &pl.im);
@@ -397,7 +411,16 @@ pub fn assemble(
         let mass = if i < 4 { cfg.foil_mass } else { cfg.rudder_mass };
         let arm = cfg.arm_fraction * c.l;
         dx[DELTA + i] = rate;
-        dx[DELTA_RATE + i] = deflection_acceleration(cfg, inputs.delta_max, mass, arm, delta, rate, inputs.control[i], loads[i]);
+        dx[DELTA_RATE + i] = deflection_acceleration(
+            cfg,
+            inputs.delta_max,
+            mass,
+            arm,
+            delta,
+            rate,
+            inputs.control[i],
+            loads[i],
+        );
     }
     if let Some(d) = diag {
         for (k, pl) in placements.iter().enumerate() {

@@ -15,11 +15,11 @@ use crate::physics::foil::finite_aspect_lift_coefficient;
 use crate::variables::{Value, Values};
 use config::{Config, Kind};
 use dynamics::{
-    assemble, contribution, derivatives, placement, Contribution, Diagnostics, Frame, Inputs, Placement, DELTA, DELTA_RATE, EULER, N,
-    POS, RATES, VEL,
+    assemble, contribution, derivatives, placement, Contribution, Diagnostics, Frame, Inputs, Placement, DELTA,
+    DELTA_RATE, EULER, N, POS, RATES, VEL,
 };
-use nalgebra::DMatrix;
 use interface::*;
+use nalgebra::DMatrix;
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -65,13 +65,7 @@ pub fn minimum_speed(cfg: &Config, delta_max: f64) -> f64 {
         .iter()
         .filter(|c| matches!(c.kind, Kind::Foil(_)))
         .map(|c| {
-            let cl = finite_aspect_lift_coefficient(
-                delta_max,
-                c.alpha0,
-                c.b / c.l,
-                cfg.xi(c),
-                cfg.alpha_stall,
-            );
+            let cl = finite_aspect_lift_coefficient(delta_max, c.alpha0, c.b / c.l, cfg.xi(c), cfg.alpha_stall);
             0.5 * cfg.rho_w * c.cz * c.l * c.b * cl * cfg.dihedral(c).cos()
         })
         .sum();
@@ -207,7 +201,10 @@ pub fn cruise_trim(v: &Values, speed: f64) -> Result<(f64, f64, f64, f64), Strin
 /// The model's pitch range: refused beyond it.
 fn check_pitch(x: &[f64]) -> Result<(), String> {
     if x[EULER + 1].abs() > 1.4 {
-        return Err(format!("pitch {:.1} deg: beyond the model's range", x[EULER + 1].to_degrees()));
+        return Err(format!(
+            "pitch {:.1} deg: beyond the model's range",
+            x[EULER + 1].to_degrees()
+        ));
     }
     Ok(())
 }
@@ -239,9 +236,11 @@ fn perturbed_derivatives(
     let c = &cfg.components;
     // In calm water the immersion depends on the earth z alone: not on x, y or psi (the earth z
     // row of the body-to-earth rotation has no psi in it).
-    let keeps_placements = (VEL..RATES + 3).contains(&j) || (cfg.sea.is_calm() && [POS, POS + 1, EULER + 2].contains(&j));
+    let keeps_placements =
+        (VEL..RATES + 3).contains(&j) || (cfg.sea.is_calm() && [POS, POS + 1, EULER + 2].contains(&j));
     if keeps_placements {
-        let moved: [Contribution; 11] = std::array::from_fn(|k| contribution(cfg, inputs, &c[k], &frame, &placements[k], t));
+        let moved: [Contribution; 11] =
+            std::array::from_fn(|k| contribution(cfg, inputs, &c[k], &frame, &placements[k], t));
         assemble(cfg, inputs, t, xp, &frame, placements, &moved, fp, None);
     } else if (DELTA..DELTA + 6).contains(&j) {
         let (mut pls, mut moved) = (*placements, *parts);
@@ -298,7 +297,8 @@ pub fn jacobian(cfg: &Config, inputs: &Inputs, t: f64, x: &[f64], jac: &mut DMat
                 break;
             }
         }
-        let h = column.ok_or_else(|| format!("Jacobian column {j} (x[{j}] = {}) is not finite on either side", x[j]))?;
+        let h =
+            column.ok_or_else(|| format!("Jacobian column {j} (x[{j}] = {}) is not finite on either side", x[j]))?;
         for i in 0..N {
             jac[(i, j)] = (fp[i] - f0[i]) / h;
         }

@@ -143,7 +143,10 @@ fn the_appendage_mode_is_stiff() {
     let mut x = m.state().unwrap().to_vec();
     let mut dx0 = [0.0; N];
     let mut dx1 = [0.0; N];
-    let inputs = Inputs { delta_max: 0.2, ..Default::default() };
+    let inputs = Inputs {
+        delta_max: 0.2,
+        ..Default::default()
+    };
     derivatives(&cfg, &inputs, 0.0, &x, &mut dx0, None);
     x[DELTA_RATE] += 1e-3;
     derivatives(&cfg, &inputs, 0.0, &x, &mut dx1, None);
@@ -249,12 +252,27 @@ fn the_hydrodynamic_load_weathervanes_free_appendages() {
     run(&mut m, &mut v, 0.2, 0.01);
     // The stern foils carry their share (76 % immersed at this trim), the bow foils, 2 % immersed,
     // little: both lose incidence, the stern ones at 1.2 deg/s (eq. 44: Z / (c r)).
-    assert!(v.real(DELTA_FOIL3) < -3e-3 && v.real(DELTA_FOIL4) < -3e-3, "{} {}", v.real(DELTA_FOIL3), v.real(DELTA_FOIL4));
-    assert!(v.real(DELTA_FOIL1) < -1e-5 && v.real(DELTA_FOIL2) < -1e-5, "{} {}", v.real(DELTA_FOIL1), v.real(DELTA_FOIL2));
+    assert!(
+        v.real(DELTA_FOIL3) < -3e-3 && v.real(DELTA_FOIL4) < -3e-3,
+        "{} {}",
+        v.real(DELTA_FOIL3),
+        v.real(DELTA_FOIL4)
+    );
+    assert!(
+        v.real(DELTA_FOIL1) < -1e-5 && v.real(DELTA_FOIL2) < -1e-5,
+        "{} {}",
+        v.real(DELTA_FOIL1),
+        v.real(DELTA_FOIL2)
+    );
     // Water moving to starboard meets the rudder from the port bow (v_rel < 0, beta > 0, eq. 11):
     // its side force pushes the trailing edge to starboard, so the nose turns to port, into the
     // flow (delta_rud < 0).
-    assert!(v.real(DELTA_RUD1) < -1e-4 && v.real(DELTA_RUD2) < -1e-4, "{} {}", v.real(DELTA_RUD1), v.real(DELTA_RUD2));
+    assert!(
+        v.real(DELTA_RUD1) < -1e-4 && v.real(DELTA_RUD2) < -1e-4,
+        "{} {}",
+        v.real(DELTA_RUD1),
+        v.real(DELTA_RUD2)
+    );
 }
 
 /// Table 1's J-foils: with the foils' tips up (foil_tips_up) each leg's outboard end meets its
@@ -272,8 +290,14 @@ fn each_leg_meets_its_foil_in_a_j() {
         for k in 0..4 {
             let leg = cfg.components.iter().find(|c| c.kind == Kind::Leg(k)).unwrap();
             let foil = cfg.components.iter().find(|c| c.kind == Kind::Foil(k)).unwrap();
-            let outboard = ends(leg).into_iter().max_by(|a, b| a.y.abs().total_cmp(&b.y.abs())).unwrap();
-            let inboard = ends(foil).into_iter().min_by(|a, b| a.y.abs().total_cmp(&b.y.abs())).unwrap();
+            let outboard = ends(leg)
+                .into_iter()
+                .max_by(|a, b| a.y.abs().total_cmp(&b.y.abs()))
+                .unwrap();
+            let inboard = ends(foil)
+                .into_iter()
+                .min_by(|a, b| a.y.abs().total_cmp(&b.y.abs()))
+                .unwrap();
             eprintln!("J-foil {k}: leg end {outboard:?}, foil end {inboard:?}");
             worst = worst.max((outboard - inboard).norm());
         }
@@ -311,10 +335,17 @@ fn the_jacobian_matches_finite_differences() {
         let steps: Vec<f64> = dynamics::nominal_scales().iter().map(|s| 1e-7 * s).collect();
         let fd = crate::numerics::linalg::jacobian_fd(&mut f, &x, &f0, &steps);
         for j in 0..N {
-            let scale = (0..N).map(|i| fd[(i, j)].abs().max(jac[(i, j)].abs())).fold(1e-3, f64::max);
+            let scale = (0..N)
+                .map(|i| fd[(i, j)].abs().max(jac[(i, j)].abs()))
+                .fold(1e-3, f64::max);
             for i in 0..N {
                 let d = (jac[(i, j)] - fd[(i, j)]).abs();
-                assert!(d < 1e-4 * scale, "current {current} locked {locked}: J[{i}][{j}] {} against {}", jac[(i, j)], fd[(i, j)]);
+                assert!(
+                    d < 1e-4 * scale,
+                    "current {current} locked {locked}: J[{i}][{j}] {} against {}",
+                    jac[(i, j)],
+                    fd[(i, j)]
+                );
             }
         }
     }
@@ -329,7 +360,13 @@ fn the_jacobian_matches_finite_differences() {
 #[test]
 fn the_jacobians_partial_evaluations_equal_full_ones_to_the_bit() {
     use crate::numerics::ode::SQRT_EPS;
-    let cases = [(0.0, 0, false, true), (0.7, 0, false, true), (0.3, 1, false, true), (0.0, 0, true, true), (0.0, 1, false, false)];
+    let cases = [
+        (0.0, 0, false, true),
+        (0.7, 0, false, true),
+        (0.3, 1, false, true),
+        (0.0, 0, true, true),
+        (0.0, 1, false, false),
+    ];
     for (current, wave, locked, legs) in cases {
         let (m, mut v) = trimmed(40.0, |v| {
             v.set_real(CURRENT_X, current);
@@ -338,7 +375,10 @@ fn the_jacobians_partial_evaluations_equal_full_ones_to_the_bit() {
             v.set_boolean(LEGS_FOLLOW_FOILS, legs);
             *v.get_mut(WAVE_MODEL).unwrap() = Value::Integer(wave);
         });
-        for (i, f) in [F_FOIL1, F_FOIL2, F_FOIL3, F_FOIL4, F_RUD1, F_RUD2].into_iter().enumerate() {
+        for (i, f) in [F_FOIL1, F_FOIL2, F_FOIL3, F_FOIL4, F_RUD1, F_RUD2]
+            .into_iter()
+            .enumerate()
+        {
             v.set_real(f, 1.0e4 * (i as f64 - 2.5));
         }
         let mut model = FlyingYacht::default();
@@ -380,7 +420,9 @@ fn the_jacobians_partial_evaluations_equal_full_ones_to_the_bit() {
 /// reads them.
 #[test]
 fn table1_parameters_are_in_row_order() {
-    let rows = ["l", "b", "h", "x_a", "y_a", "z_a", "dihedral", "cb", "cx", "cy", "cz", "cdx", "cdy", "cdz", "alpha0"];
+    let rows = [
+        "l", "b", "h", "x_a", "y_a", "z_a", "dihedral", "cb", "cx", "cy", "cz", "cdx", "cdy", "cdz", "alpha0",
+    ];
     for (first, column) in [
         (L_HULL, "hull"),
         (L_LEG_BOW, "leg_bow"),
@@ -431,9 +473,25 @@ fn the_calm_target_needs_a_higher_cg_than_the_papers_start_allows() {
     let hull_at_x0 = |hcg: f64| {
         let v = values(|v| v.set_real(HCG, hcg));
         let cfg = Config::read(&v).unwrap();
-        let x = initial_state(&cfg, &v, minimum_speed(&cfg, v.real(DELTA_MAX)), 0.1f64.to_radians(), -0.75);
+        let x = initial_state(
+            &cfg,
+            &v,
+            minimum_speed(&cfg, v.real(DELTA_MAX)),
+            0.1f64.to_radians(),
+            -0.75,
+        );
         let mut d = dynamics::Diagnostics::default();
-        derivatives(&cfg, &Inputs { delta_max: v.real(DELTA_MAX), ..Default::default() }, 0.0, &x, &mut [0.0; N], Some(&mut d));
+        derivatives(
+            &cfg,
+            &Inputs {
+                delta_max: v.real(DELTA_MAX),
+                ..Default::default()
+            },
+            0.0,
+            &x,
+            &mut [0.0; N],
+            Some(&mut d),
+        );
         d.immersed[0]
     };
     assert_eq!(hull_at_x0(-0.74), 0.0);

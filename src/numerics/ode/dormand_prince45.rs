@@ -1,4 +1,4 @@
-use super::{all_finite, eval, step_method_fields, OdeSystem, StepMethod, Stats, Tolerances, Trial};
+use super::{all_finite, eval, step_method_fields, OdeSystem, Stats, StepMethod, Tolerances, Trial};
 
 /// Dormand & Prince (1980) RK5(4)7M nodes c_i.
 pub(super) const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -74,7 +74,6 @@ impl DormandPrince45 {
             k: std::array::from_fn(|_| vec![0.0; dim]),
         }
     }
-
 }
 
 impl StepMethod for DormandPrince45 {

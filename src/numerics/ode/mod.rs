@@ -98,7 +98,10 @@ impl Tolerances {
             return Err(format!("Tolerances: atol must be finite and > 0, got {}", self.atol));
         }
         if let Some(i) = self.atol_scale.iter().position(|s| !(s.is_finite() && *s > 0.0)) {
-            return Err(format!("Tolerances: atol_scale[{i}] must be finite and > 0, got {}", self.atol_scale[i]));
+            return Err(format!(
+                "Tolerances: atol_scale[{i}] must be finite and > 0, got {}",
+                self.atol_scale[i]
+            ));
         }
         if !(self.h_min.is_finite() && self.h_min > 0.0) {
             return Err(format!("Tolerances: h_min must be finite and > 0, got {}", self.h_min));
@@ -232,7 +235,11 @@ pub(crate) trait StepMethod: Clone + Send + 'static {
         if saved.is_empty() {
             Ok(())
         } else {
-            Err(format!("{}: expects only a step size, got {} more numbers", Self::NAME, saved.len()))
+            Err(format!(
+                "{}: expects only a step size, got {} more numbers",
+                Self::NAME,
+                saved.len()
+            ))
         }
     }
     /// Loads the state at the start of a call and evaluates f(t0, x0).
@@ -276,7 +283,10 @@ fn check_call(
         ));
     }
     if !tol.atol_scale.is_empty() && tol.atol_scale.len() != n {
-        return Err(format!("{name}: {} absolute-tolerance scales for {n} states", tol.atol_scale.len()));
+        return Err(format!(
+            "{name}: {} absolute-tolerance scales for {n} states",
+            tol.atol_scale.len()
+        ));
     }
     if !(t0.is_finite() && t1.is_finite()) {
         return Err(format!("{name}: times must be finite, got t0 = {t0}, t1 = {t1}"));
@@ -399,7 +409,13 @@ fn drive<M: StepMethod>(
 }
 
 /// Calls the right-hand side and counts it; Err if any value is not finite.
-pub(crate) fn eval(sys: &mut dyn OdeSystem, stats: &mut Stats, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), String> {
+pub(crate) fn eval(
+    sys: &mut dyn OdeSystem,
+    stats: &mut Stats,
+    t: f64,
+    x: &[f64],
+    out: &mut [f64],
+) -> Result<(), String> {
     stats.rhs_evals += 1;
     sys.rhs(t, x, out);
     match out.iter().position(|v| !v.is_finite()) {
@@ -414,8 +430,14 @@ pub trait Integrator: Send {
     fn name(&self) -> &'static str;
     /// Advances `x` from `t0` to exactly `t1` (s). On error `x` and the integrator's state are
     /// unchanged and the message names t, h and the reason.
-    fn integrate(&mut self, sys: &mut dyn OdeSystem, t0: f64, t1: f64, x: &mut [f64], tol: &Tolerances)
-        -> Result<(), String>;
+    fn integrate(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        tol: &Tolerances,
+    ) -> Result<(), String>;
     /// Sets the typical magnitude of each state (its units): the floor of a Jacobian perturbation.
     fn set_scales(&mut self, typical: &[f64]) -> Result<(), String>;
     /// The step-size suggestion (s) for the next call. 0 means "not set": the next call starts

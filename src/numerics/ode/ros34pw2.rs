@@ -1,5 +1,5 @@
 use super::w_matrix::{JacobianPolicy, WMatrix};
-use super::{all_finite, eval, step_method_fields, OdeSystem, StepMethod, Stats, Tolerances, Trial};
+use super::{all_finite, eval, step_method_fields, OdeSystem, Stats, StepMethod, Tolerances, Trial};
 
 /// Rang & Angermann (2005), "New Rosenbrock W-methods of order 3 for partial differential
 /// algebraic equations of index 1", BIT 45, 761-787: ROS34PW2, in the form
@@ -16,10 +16,25 @@ const GAMMAS: [[f64; 4]; 4] = [
     [GAMMA, 0.0, 0.0, 0.0],
     [-0.871_733_043_016_918_01, GAMMA, 0.0, 0.0],
     [-0.903_380_570_130_440_82, 0.054_180_672_388_095_326, GAMMA, 0.0],
-    [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 0.545_260_255_335_102_14, GAMMA],
+    [
+        0.242_123_807_060_953_46,
+        -1.223_250_583_904_514_7,
+        0.545_260_255_335_102_14,
+        GAMMA,
+    ],
 ];
-const B: [f64; 4] = [0.242_123_807_060_953_46, -1.223_250_583_904_514_7, 1.545_260_255_335_102_14, GAMMA];
-const B_HAT: [f64; 4] = [0.378_109_031_458_193_69, -0.096_042_292_212_423_178, 0.5, 0.217_933_260_754_229_50];
+const B: [f64; 4] = [
+    0.242_123_807_060_953_46,
+    -1.223_250_583_904_514_7,
+    1.545_260_255_335_102_14,
+    GAMMA,
+];
+const B_HAT: [f64; 4] = [
+    0.378_109_031_458_193_69,
+    -0.096_042_292_212_423_178,
+    0.5,
+    0.217_933_260_754_229_50,
+];
 
 /// The coefficients in the form that needs no product with J (Hairer & Wanner, Solving ODEs II,
 /// sec. IV.7, eq. 7.25), with `u_i = sum_j gamma_ij k_j`:

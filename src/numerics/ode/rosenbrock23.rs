@@ -1,5 +1,5 @@
 use super::w_matrix::{JacobianPolicy, WMatrix};
-use super::{all_finite, eval, step_method_fields, OdeSystem, StepMethod, Stats, Tolerances, Trial};
+use super::{all_finite, eval, step_method_fields, OdeSystem, Stats, StepMethod, Tolerances, Trial};
 
 /// Shampine & Reichelt (1997) modified Rosenbrock formula: `d = 1/(2+sqrt 2)`.
 const ROS_D: f64 = 0.292_893_218_813_452_5;
@@ -149,8 +149,8 @@ impl StepMethod for Rosenbrock23 {
             return Trial::Failed(e);
         }
         for i in 0..n {
-            self.k3[i] =
-                self.f2[i] - ROS_E32 * (self.k2[i] - self.f1[i]) - 2.0 * (self.k1[i] - self.f0[i]) + hd * self.w.dfdt[i];
+            self.k3[i] = self.f2[i] - ROS_E32 * (self.k2[i] - self.f1[i]) - 2.0 * (self.k1[i] - self.f0[i])
+                + hd * self.w.dfdt[i];
         }
         let mut k = std::mem::take(&mut self.k3);
         let ok = self.w.solve(&mut k);

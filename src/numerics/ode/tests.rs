@@ -303,13 +303,25 @@ fn restored_integrator_state_reproduces_bit_identically() {
 fn stiff_chain(masses: usize) -> Sys<impl FnMut(f64, &[f64], &mut [f64])> {
     sys(2 * masses, move |_, x, d| {
         let (k, c) = (1e4, 20.0);
-        let pos = |i: isize| if i < 0 || i >= masses as isize { 0.0 } else { x[i as usize] };
-        let vel = |i: isize| if i < 0 || i >= masses as isize { 0.0 } else { x[masses + i as usize] };
+        let pos = |i: isize| {
+            if i < 0 || i >= masses as isize {
+                0.0
+            } else {
+                x[i as usize]
+            }
+        };
+        let vel = |i: isize| {
+            if i < 0 || i >= masses as isize {
+                0.0
+            } else {
+                x[masses + i as usize]
+            }
+        };
         for i in 0..masses as isize {
             let spring = |a: f64, b: f64| k * (a - b) * (1.0 + (a - b) * (a - b));
             d[i as usize] = vel(i);
-            d[masses + i as usize] = -spring(pos(i), pos(i - 1)) - spring(pos(i), pos(i + 1))
-                - c * (2.0 * vel(i) - vel(i - 1) - vel(i + 1));
+            d[masses + i as usize] =
+                -spring(pos(i), pos(i - 1)) - spring(pos(i), pos(i + 1)) - c * (2.0 * vel(i) - vel(i - 1) - vel(i + 1));
         }
     })
 }
@@ -319,7 +331,9 @@ fn a_kept_jacobian_saves_work_at_the_same_accuracy() {
     // The stiff chain (eigenvalues to about -80 and frequencies to 200 rad/s, 20 states): the
     // W-method (J kept) and the Rosenbrock method proper (J every step) reach the same accuracy
     // against a tight reference; the kept J takes a fraction of the Jacobians and of the calls.
-    let start: Vec<f64> = (0..20).map(|i| if i < 10 { 0.05 * (i as f64 * 0.7).sin() } else { 0.0 }).collect();
+    let start: Vec<f64> = (0..20)
+        .map(|i| if i < 10 { 0.05 * (i as f64 * 0.7).sin() } else { 0.0 })
+        .collect();
     let mut reference = start.clone();
     run(false, &mut stiff_chain(10), 2.0, &mut reference, &tol(1e-12, 1e-14));
     let tl = tol(1e-6, 1e-9);
@@ -334,7 +348,10 @@ fn a_kept_jacobian_saves_work_at_the_same_accuracy() {
     }
     let ((every, err_every), (kept, err_kept)) = (&stats[0], &stats[1]);
     // Same accuracy: within a factor 2 of each other, both well below the 0.05 amplitude.
-    assert!(*err_kept < 2.0 * err_every && *err_every < 2.0 * err_kept, "{err_kept:e} vs {err_every:e}");
+    assert!(
+        *err_kept < 2.0 * err_every && *err_every < 2.0 * err_kept,
+        "{err_kept:e} vs {err_every:e}"
+    );
     assert!(err_every.max(*err_kept) < 1e-4);
     assert_eq!(every.jacobians, every.steps);
     assert!(kept.jacobians * 4 < kept.steps, "{kept:?}");
@@ -350,9 +367,14 @@ fn a_kept_jacobian_stays_accurate_where_it_does_not_pay() {
     run(false, &mut robertson(), t1, &mut reference, &tol(1e-11, 1e-16));
     let mut r = Rosenbrock23::new(3);
     let mut x = [1.0, 0.0, 0.0];
-    r.integrate(&mut robertson(), 0.0, t1, &mut x, &tol(1e-5, 1e-11)).unwrap();
+    r.integrate(&mut robertson(), 0.0, t1, &mut x, &tol(1e-5, 1e-11))
+        .unwrap();
     for i in 0..3 {
-        assert!((x[i] - reference[i]).abs() < 2e-4 * reference[i].abs() + 1e-10, "x{i} {}", x[i]);
+        assert!(
+            (x[i] - reference[i]).abs() < 2e-4 * reference[i].abs() + 1e-10,
+            "x{i} {}",
+            x[i]
+        );
     }
 }
 
@@ -491,7 +513,8 @@ fn ros34pw2_has_order_three_with_any_jacobian() {
         let (s, w): (f64, f64) = (-0.5, 15.0f64.sqrt() / 2.0);
         let t: f64 = 1.0;
         let x = (s * t).exp() * ((w * t).cos() - s / w * (w * t).sin());
-        let v = (s * t).exp() * (s * (w * t).cos() - w * (w * t).sin() - s / w * (s * (w * t).sin() + w * (w * t).cos()));
+        let v =
+            (s * t).exp() * (s * (w * t).cos() - w * (w * t).sin() - s / w * (s * (w * t).sin() + w * (w * t).cos()));
         [x, v]
     };
     for factor in [1.0, 0.5, 0.0] {
@@ -499,13 +522,24 @@ fn ros34pw2_has_order_three_with_any_jacobian() {
         for h in [0.05, 0.025] {
             let mut r = Ros34pw2::with_policy(2, JacobianPolicy::EveryStep);
             let mut x = [1.0, 0.0];
-            let tl = Tolerances { rtol: 1.0, atol: 1.0, atol_scale: Vec::new(), h_min: h, h_max: h, h_initial: h };
-            r.integrate(&mut LinearWithJacobian { a, factor }, 0.0, 1.0, &mut x, &tl).unwrap();
+            let tl = Tolerances {
+                rtol: 1.0,
+                atol: 1.0,
+                atol_scale: Vec::new(),
+                h_min: h,
+                h_max: h,
+                h_initial: h,
+            };
+            r.integrate(&mut LinearWithJacobian { a, factor }, 0.0, 1.0, &mut x, &tl)
+                .unwrap();
             assert_eq!(r.stats().steps as f64, (1.0 / h).round());
             errs.push((x[0] - exact[0]).abs().max((x[1] - exact[1]).abs()));
         }
         let observed = (errs[0] / errs[1]).log2();
-        assert!((observed - 3.0).abs() < 0.3, "J x {factor}: observed order {observed} ({errs:?})");
+        assert!(
+            (observed - 3.0).abs() < 0.3,
+            "J x {factor}: observed order {observed} ({errs:?})"
+        );
     }
 }
 
@@ -519,11 +553,18 @@ fn ros34pw2_solves_stiff_problems_with_a_kept_jacobian() {
     run(false, &mut robertson(), t1, &mut reference, &tol(1e-11, 1e-16));
     let mut r = Ros34pw2::new(3);
     let mut x = [1.0, 0.0, 0.0];
-    r.integrate(&mut robertson(), 0.0, t1, &mut x, &tol(1e-5, 1e-11)).unwrap();
+    r.integrate(&mut robertson(), 0.0, t1, &mut x, &tol(1e-5, 1e-11))
+        .unwrap();
     for i in 0..3 {
-        assert!((x[i] - reference[i]).abs() < 2e-4 * reference[i].abs() + 1e-10, "x{i} {}", x[i]);
+        assert!(
+            (x[i] - reference[i]).abs() < 2e-4 * reference[i].abs() + 1e-10,
+            "x{i} {}",
+            x[i]
+        );
     }
-    let start: Vec<f64> = (0..20).map(|i| if i < 10 { 0.05 * (i as f64 * 0.7).sin() } else { 0.0 }).collect();
+    let start: Vec<f64> = (0..20)
+        .map(|i| if i < 10 { 0.05 * (i as f64 * 0.7).sin() } else { 0.0 })
+        .collect();
     let mut reference = start.clone();
     run(false, &mut stiff_chain(10), 2.0, &mut reference, &tol(1e-12, 1e-14));
     let tl = tol(1e-6, 1e-9);
@@ -543,13 +584,20 @@ fn ros34pw2_solves_stiff_problems_with_a_kept_jacobian() {
     assert!(same * 20.0 < error(&x23), "{same:e} vs {:e}", error(&x23));
     let (looser, stats) = ros34(&tol(1e-4, 1e-7));
     assert!(looser < error(&x23), "{looser:e} vs {:e}", error(&x23));
-    assert!(stats.rhs_evals < ros23.stats().rhs_evals, "{stats:?} vs {:?}", ros23.stats());
+    assert!(
+        stats.rhs_evals < ros23.stats().rhs_evals,
+        "{stats:?} vs {:?}",
+        ros23.stats()
+    );
 }
 
 #[test]
 fn a_call_that_would_never_end_stops_with_an_error_and_leaves_x_unchanged() {
     // An oscillation the step size must follow, asked over 1e9 s in one call.
-    let tl = Tolerances { h_max: 1e-3, ..tol(1e-6, 1e-8) };
+    let tl = Tolerances {
+        h_max: 1e-3,
+        ..tol(1e-6, 1e-8)
+    };
     for method in 0..METHODS.len() {
         let mut s = sys(2, |_, x, d| {
             d[0] = x[1];
@@ -558,7 +606,10 @@ fn a_call_that_would_never_end_stops_with_an_error_and_leaves_x_unchanged() {
         let mut m = (METHODS[method].1)(2);
         let mut x = [1.0, 0.0];
         let e = m.integrate(&mut s, 0.0, 1e9, &mut x, &tl).unwrap_err();
-        assert!(e.contains("100000 internal steps from t = 0 s reached only t = 10"), "{e}");
+        assert!(
+            e.contains("100000 internal steps from t = 0 s reached only t = 10"),
+            "{e}"
+        );
         assert_eq!(x, [1.0, 0.0]);
     }
 }

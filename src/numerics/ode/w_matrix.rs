@@ -72,17 +72,32 @@ impl WMatrix {
     /// perturbation `sqrt(eps) * max(|x_j|, s_j)`.
     pub(crate) fn set_scales(&mut self, name: &str, typical: &[f64]) -> Result<(), String> {
         if typical.len() != self.n {
-            return Err(format!("{name}: {} Jacobian scales for {} states", typical.len(), self.n));
+            return Err(format!(
+                "{name}: {} Jacobian scales for {} states",
+                typical.len(),
+                self.n
+            ));
         }
         if let Some(j) = typical.iter().position(|s| !(s.is_finite() && *s > 0.0)) {
-            return Err(format!("{name}: Jacobian scale {j} must be finite and > 0, got {}", typical[j]));
+            return Err(format!(
+                "{name}: Jacobian scale {j} must be finite and > 0, got {}",
+                typical[j]
+            ));
         }
         self.typical.copy_from_slice(typical);
         Ok(())
     }
 
     /// J and T at (t, x), where f(t, x) = f0: analytic or by differences.
-    fn evaluate(&mut self, sys: &mut dyn OdeSystem, stats: &mut Stats, t: f64, x: &[f64], f0: &[f64], h: f64) -> Result<(), String> {
+    fn evaluate(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        stats: &mut Stats,
+        t: f64,
+        x: &[f64],
+        f0: &[f64],
+        h: f64,
+    ) -> Result<(), String> {
         stats.jacobians += 1;
         self.age = None;
         self.h_gamma = f64::NAN;
@@ -105,7 +120,14 @@ impl WMatrix {
     }
 
     /// Column j of J by a forward difference, falling back to a backward one (`x_tmp` holds x).
-    fn jacobian_column(&mut self, sys: &mut dyn OdeSystem, stats: &mut Stats, t: f64, f0: &[f64], j: usize) -> Result<(), String> {
+    fn jacobian_column(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        stats: &mut Stats,
+        t: f64,
+        f0: &[f64],
+        j: usize,
+    ) -> Result<(), String> {
         let xj = self.x_tmp[j];
         let mut last = String::new();
         for sign in [1.0, -1.0] {
@@ -123,11 +145,21 @@ impl WMatrix {
                 Err(e) => last = e,
             }
         }
-        Err(format!("Jacobian column {j} (x[{j}] = {xj}) is not finite on either side: {last}"))
+        Err(format!(
+            "Jacobian column {j} (x[{j}] = {xj}) is not finite on either side: {last}"
+        ))
     }
 
     /// T = df/dt by a forward difference (backward if that is not finite).
-    fn time_derivative(&mut self, sys: &mut dyn OdeSystem, stats: &mut Stats, t: f64, x: &[f64], f0: &[f64], h: f64) -> Result<(), String> {
+    fn time_derivative(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        stats: &mut Stats,
+        t: f64,
+        x: &[f64],
+        f0: &[f64],
+        h: f64,
+    ) -> Result<(), String> {
         let dt = (SQRT_EPS * t.abs().max((t + h).abs())).min(h);
         let mut last = String::new();
         for sign in [1.0, -1.0] {
@@ -147,7 +179,15 @@ impl WMatrix {
 
     /// At the start of a step from (t, x) with f(t, x) = f0: a fresh J when the policy asks for
     /// one, else T alone for a system that depends on t.
-    pub(crate) fn prepare(&mut self, sys: &mut dyn OdeSystem, stats: &mut Stats, t: f64, x: &[f64], f0: &[f64], h: f64) -> Result<(), String> {
+    pub(crate) fn prepare(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        stats: &mut Stats,
+        t: f64,
+        x: &[f64],
+        f0: &[f64],
+        h: f64,
+    ) -> Result<(), String> {
         let fresh = match (self.policy, self.age) {
             (_, None) | (JacobianPolicy::EveryStep, _) => true,
             (JacobianPolicy::Reuse { max_age }, Some(age)) => {
@@ -170,7 +210,15 @@ impl WMatrix {
 
     /// After a rejected step: one that failed with an old J is retried with a fresh one, which
     /// serves half as long.
-    pub(crate) fn rejected(&mut self, sys: &mut dyn OdeSystem, stats: &mut Stats, t: f64, x: &[f64], f0: &[f64], h: f64) -> Result<(), String> {
+    pub(crate) fn rejected(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        stats: &mut Stats,
+        t: f64,
+        x: &[f64],
+        f0: &[f64],
+        h: f64,
+    ) -> Result<(), String> {
         if self.age.is_some_and(|age| age > 0) {
             self.age_limit = (self.age_limit / 2).max(1);
             self.evaluate(sys, stats, t, x, f0, h)?;
@@ -228,11 +276,19 @@ impl WMatrix {
     pub(crate) fn restore(&mut self, name: &str, saved: &[f64]) -> Result<(), String> {
         let n = self.n;
         let count = |v: f64| (v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64).then_some(v as u32);
-        let misfit = || format!("{name} ({:?}): {} saved numbers do not fit {n} states", self.policy, saved.len());
+        let misfit = || {
+            format!(
+                "{name} ({:?}): {} saved numbers do not fit {n} states",
+                self.policy,
+                saved.len()
+            )
+        };
         match (self.policy, saved) {
             (JacobianPolicy::EveryStep, []) => {}
             (JacobianPolicy::Reuse { max_age }, [limit, rest @ ..]) => {
-                let limit = count(*limit).filter(|l| (1..=max_age.max(1)).contains(l)).ok_or_else(misfit)?;
+                let limit = count(*limit)
+                    .filter(|l| (1..=max_age.max(1)).contains(l))
+                    .ok_or_else(misfit)?;
                 match rest {
                     [flag] if *flag == -1.0 => self.age = None,
                     [age, jt @ ..] if jt.len() == n * (n + 1) => {

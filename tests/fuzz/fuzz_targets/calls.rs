@@ -5,4 +5,6 @@
 #[path = "../../support/fmi_calls.rs"]
 mod fmi_calls;
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| { fmi_calls::run_calls(data); });
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    fmi_calls::run_calls(data);
+});
