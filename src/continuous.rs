@@ -420,6 +420,7 @@ mod tests {
         osp_groups: &[],
         direct_feedthrough: false,
         event_indicators: &[],
+        arrays: &[],
     };
 
     /// x'' = -omega^2 x, x(0) = 1; counts its steps as a discrete state to test that path too.

@@ -54,6 +54,9 @@ pub struct ModelInfo {
     /// Model exchange: what each event indicator measures (its sign changes where the model
     /// switches regime); their number is `numberOfEventIndicators`.
     pub event_indicators: &'static [&'static str],
+    /// FMI 3.0: the table's variables that are one quantity, served there as arrays (FMI 2.0 sees
+    /// their elements as scalars).
+    pub arrays: &'static [crate::variables::Array],
 }
 
 /// A message from the model to the host's logger. `Info` goes to the `logEvents` category,

@@ -82,6 +82,27 @@ pub fn guid_of(info: &ModelInfo) -> String {
         }
     }
     text += &format!("events{};", info.event_indicators.len());
+    uuid_text(&text)
+}
+
+/// The FMI 3.0 `instantiationToken` of a model: its GUID's text with the arrays FMI 3.0 adds (names
+/// and elements), so an FMI 2.0 GUID (or FMU state) is never taken for an FMI 3.0 one.
+pub fn token_of(info: &ModelInfo) -> String {
+    let mut text = format!("fmi3|{}|", guid_of(info));
+    for a in info.arrays {
+        text += &format!("{}={};", a.name, a.elements.join(","));
+    }
+    uuid_text(&text)
+}
+
+pub fn by_token(token: &str) -> Option<&'static Entry> {
+    static TOKENS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    let tokens = TOKENS.get_or_init(|| MODELS.iter().map(|e| token_of(e.info)).collect());
+    tokens.iter().position(|t| t == token).map(|i| &MODELS[i])
+}
+
+/// `text` hashed into the 8-4-4-4-12 form of a GUID.
+fn uuid_text(text: &str) -> String {
     let a = fnv1a64(FNV_BASIS, text.as_bytes());
     let b = fnv1a64(a ^ 0x9e37_79b9_7f4a_7c15, text.as_bytes());
     format!(
@@ -104,6 +125,10 @@ mod tests {
         let mut guids = Vec::new();
         for e in MODELS {
             validate_table(e.info.variables).unwrap_or_else(|m| panic!("{}: {m}", e.info.identifier));
+            crate::variables::grouped(e.info.variables, e.info.arrays)
+                .unwrap_or_else(|m| panic!("{}: {m}", e.info.identifier));
+            let t = token_of(e.info);
+            assert!(by_token(&t).is_some_and(|f| std::ptr::eq(f, e)) && by_guid(&t).is_none());
             let g = guid_of(e.info);
             assert_eq!(g.len(), 38, "{g}");
             assert!(by_guid(&g).is_some());

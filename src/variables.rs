@@ -54,6 +54,9 @@ impl VarType {
     }
 }
 
+pub mod arrays;
+pub use arrays::{grouped, Array, Grouped};
+
 /// One scalar variable: everything the XML, the documentation and the FMI checks need.
 #[derive(Clone, Copy, Debug)]
 pub struct Variable {

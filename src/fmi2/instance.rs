@@ -685,6 +685,7 @@ mod tests {
         osp_groups: &[],
         direct_feedthrough: true,
         event_indicators: &[],
+        arrays: &[],
     };
 
     thread_local! {

@@ -105,6 +105,7 @@ between steps.</p>
     ],
     direct_feedthrough: true,
     event_indicators: &[],
+    arrays: &[],
 };
 
 pub fn construct(resources: Option<&Path>) -> Result<Box<dyn Model>, String> {

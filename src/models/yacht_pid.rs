@@ -6,7 +6,7 @@
 //! structure (49)-(51) scaled by kp, kd, ki and the gains of (52)-(54).
 
 use crate::model::{DefaultExperiment, Log, Model, ModelInfo, OspGroup, StepError};
-use crate::variables::{Values, Variable};
+use crate::variables::{Array, Values, Variable};
 use std::path::Path;
 
 crate::variables! {
@@ -111,6 +111,11 @@ G<sub>&delta;</sub> &lt; 0 (the paper's &minus;1) is open loop: every force is z
     ],
     direct_feedthrough: true,
     event_indicators: &[],
+    arrays: &[Array {
+        name: "appendage_force",
+        description: "the six appendage force commands: foils 1 to 4, rudders 1 and 2 (f_foil1 ... f_rud2)",
+        elements: &["f_foil1", "f_foil2", "f_foil3", "f_foil4", "f_rud1", "f_rud2"],
+    }],
 };
 
 pub fn construct(_resources: Option<&Path>) -> Result<Box<dyn Model>, String> {

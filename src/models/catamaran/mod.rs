@@ -16,7 +16,7 @@ use crate::numerics::math;
 use crate::numerics::newton::{self, NewtonOptions, NewtonProblem, NewtonResult};
 use crate::numerics::ode::MAX_ATTEMPTS_PER_CALL;
 use crate::physics::propeller::{engine_curve_from_csv, PropellerCurves};
-use crate::variables::Values;
+use crate::variables::{Array, Values};
 use config::{Config, Curves};
 use dynamics::{forces, residuals, scales, Forces, Inputs};
 use interface::*;
@@ -52,6 +52,18 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     direct_feedthrough: false,
     event_indicators: &[],
+    arrays: &[
+        Array {
+            name: "trim_limit_speeds",
+            description: "the stability border's table: the speeds of its three points (trim_limit_speed_1 ... _3)",
+            elements: &["trim_limit_speed_1", "trim_limit_speed_2", "trim_limit_speed_3"],
+        },
+        Array {
+            name: "trim_limits",
+            description: "the stability border's table: the largest stable trim at each speed of trim_limit_speeds (trim_limit_1 ... _3)",
+            elements: &["trim_limit_1", "trim_limit_2", "trim_limit_3"],
+        },
+    ],
 };
 
 fn load_curves(resources: Option<&Path>) -> Result<Curves, String> {

@@ -13,7 +13,7 @@ use crate::continuous::{Continuous, ContinuousModel, Solver, Work};
 use crate::model::{DefaultExperiment, Log, Model, ModelInfo, OspGroup, ResourceFile};
 use crate::numerics::table::GridTable;
 use crate::physics::foil::FoilPolar;
-use crate::variables::Values;
+use crate::variables::{Array, Values};
 use config::{Config, Tables};
 use dynamics::{derivatives, ix, Diagnostics, Inputs, State, N};
 use interface::*;
@@ -51,6 +51,18 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     direct_feedthrough: false,
     event_indicators: &[],
+    arrays: &[
+        Array {
+            name: "eig_re",
+            description: "real parts of the 18 eigenvalues of the system linearised at the equilibrium (eq. 29), most negative first; 0 without trim_start",
+            elements: &["eig_re[1]", "eig_re[2]", "eig_re[3]", "eig_re[4]", "eig_re[5]", "eig_re[6]", "eig_re[7]", "eig_re[8]", "eig_re[9]", "eig_re[10]", "eig_re[11]", "eig_re[12]", "eig_re[13]", "eig_re[14]", "eig_re[15]", "eig_re[16]", "eig_re[17]", "eig_re[18]"],
+        },
+        Array {
+            name: "eig_im",
+            description: "imaginary parts of the 18 eigenvalues, in the order of eig_re (conjugate pairs adjacent, positive part first)",
+            elements: &["eig_im[1]", "eig_im[2]", "eig_im[3]", "eig_im[4]", "eig_im[5]", "eig_im[6]", "eig_im[7]", "eig_im[8]", "eig_im[9]", "eig_im[10]", "eig_im[11]", "eig_im[12]", "eig_im[13]", "eig_im[14]", "eig_im[15]", "eig_im[16]", "eig_im[17]", "eig_im[18]"],
+        },
+    ],
 };
 
 /// Reads the tables from the FMU's resources (or the defaults compiled in, when the host gives

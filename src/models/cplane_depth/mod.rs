@@ -83,6 +83,7 @@ pub static INFO: ModelInfo = ModelInfo {
         "integral_band - |height_error|: the integral starts or stops integrating",
         "deflection_limit - |wingtip command before the clip|: the wingtips reach or leave their limit",
     ],
+    arrays: &[],
 };
 
 /// The feedforward: the C-Plane's equilibrium deflections on a (height, speed) grid.

@@ -13,7 +13,7 @@ use crate::model::{DefaultExperiment, Log, Model, ModelInfo, OspGroup};
 use crate::numerics::linalg::{levenberg_marquardt, LeastSquaresOptions};
 use crate::numerics::math;
 use crate::physics::foil::finite_aspect_lift_coefficient;
-use crate::variables::{Value, Values};
+use crate::variables::{Array, Value, Values};
 use config::{Config, Kind};
 use dynamics::{
     assemble, contribution, derivatives, placement, Contribution, Diagnostics, Frame, Inputs, Placement, DELTA,
@@ -44,6 +44,18 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     direct_feedthrough: false,
     event_indicators: &[],
+    arrays: &[
+        Array {
+            name: "appendage_force",
+            description: "the six appendage force commands: foils 1 to 4, rudders 1 and 2 (f_foil1 ... f_rud2)",
+            elements: &["f_foil1", "f_foil2", "f_foil3", "f_foil4", "f_rud1", "f_rud2"],
+        },
+        Array {
+            name: "appendage_deflection",
+            description: "the six appendage deflections: foils 1 to 4, rudders 1 and 2 (delta_foil1 ... delta_rud2)",
+            elements: &["delta_foil1", "delta_foil2", "delta_foil3", "delta_foil4", "delta_rud1", "delta_rud2"],
+        },
+    ],
 };
 
 pub fn construct(_resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
