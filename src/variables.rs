@@ -55,7 +55,7 @@ impl VarType {
 }
 
 pub mod arrays;
-pub use arrays::{grouped, Array, Grouped};
+pub use arrays::{grouped, indicator_reference, time_reference, Array, Grouped};
 
 /// One scalar variable: everything the XML, the documentation and the FMI checks need.
 #[derive(Clone, Copy, Debug)]

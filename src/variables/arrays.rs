@@ -97,6 +97,18 @@ pub fn grouped(table: &[Variable], arrays: &'static [Array]) -> Result<Vec<Group
     Ok(out)
 }
 
+/// FMI 3.0's independent variable `time`: a value reference after the table's (the table declares no
+/// time; FMI 2.0 needs none).
+pub fn time_reference(table: &[Variable]) -> u32 {
+    table.len() as u32
+}
+
+/// FMI 3.0 declares each event indicator as a variable (`<EventIndicator valueReference=..>`):
+/// indicator `i` (from 0) is served at this value reference, after [`time_reference`].
+pub fn indicator_reference(table: &[Variable], i: usize) -> u32 {
+    table.len() as u32 + 1 + i as u32
+}
+
 fn element(table: &[Variable], a: &Array, name: &str) -> Result<u32, String> {
     table
         .iter()
