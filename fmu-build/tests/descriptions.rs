@@ -106,6 +106,7 @@ fn copy_with(base: &'static ModelInfo, variables: &'static [marine_fmus::variabl
         osp_groups: base.osp_groups,
         direct_feedthrough: base.direct_feedthrough,
         event_indicators: base.event_indicators,
+        arrays: base.arrays,
     }
 }
 

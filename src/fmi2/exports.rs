@@ -1,24 +1,23 @@
-//! The exported `fmi2*` C functions (fmi2Functions.h, common and co-simulation parts): the only
-//! unsafe code in the crate.
+//! The exported `fmi2*` C functions (fmi2Functions.h, common and co-simulation parts).
 //!
-//! Every entry point goes through [`enter`], which checks the instance pointer, logs the call for
-//! `logCalls`, checks the call against the table of calls in [`super::machine`] (the states it is
-//! allowed in), catches any panic (none may cross the C boundary, and its message is logged), and
-//! maps the result to an `fmi2Status`. Pointer arguments are null-checked and turned into slices
-//! before the safe [`Instance`] sees them. Each export is checked against the function type of
-//! fmi2FunctionTypes.h at compile time (`const _: fmi2...TYPE = fmi2...;`).
+//! Every entry point goes through the shared trampoline [`ffi::enter`] (pointer check, `logCalls`,
+//! the state check against [`super::calls`], no panic across the boundary) and maps its status to
+//! an `fmi2Status`; the bodies both standards share (FMU state, typed get/set, logging switches)
+//! are in [`ffi`]. Each export is checked against the function type of fmi2FunctionTypes.h at
+//! compile time (`const _: fmi2...TYPE = fmi2...;`).
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 #![deny(clippy::undocumented_unsafe_blocks)]
 
-use super::instance::{Instance, Logger, StatusKind};
-use super::machine::{self, Call, Interface};
-use super::uri::file_uri_to_path;
-use super::Status;
-use crate::registry;
+use super::calls as machine;
+use crate::fmi::ffi::{self, brief, c_str, shown, slice, slice_mut, value_text, Slot};
+use crate::fmi::instance::{Logger, StatusKind};
+use crate::fmi::machine::{Call, Interface};
+use crate::fmi::uri::file_uri_to_path;
+use crate::fmi::{Category, Standard, Status};
 use crate::variables::{Value, VarType};
 use libc::{c_char, c_int, c_uint, c_void, size_t};
-use std::ffi::{CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ffi::CString;
+use std::panic::catch_unwind;
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -128,29 +127,6 @@ pub type fmi2GetIntegerStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2Stat
 pub type fmi2GetBooleanStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
 pub type fmi2GetStringStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status;
 
-/// What an `fmi2Component` points to. The magic number, first in a C layout, catches pointers that
-/// are not (or no longer) ours before they are used as an instance.
-#[repr(C)]
-struct Slot {
-    magic: u64,
-    instance: Instance,
-    /// Keeps the strings handed out by fmi2GetString alive until the next call.
-    strings: Vec<CString>,
-    /// What a call hands back besides its status, in words, for `logCalls` (filled only then).
-    returned: String,
-}
-
-const SLOT_MAGIC: u64 = 0x464d_4932_534c_4f54; // "FMI2SLOT"
-const STATE_MAGIC: u64 = 0x464d_4932_5354_4154; // "FMI2STAT"
-
-/// What an `fmi2FMUstate` points to: a serialized snapshot (the same bytes fmi2SerializeFMUstate
-/// writes, so in-memory and serialized states cannot differ). Magic first, as in [`Slot`].
-#[repr(C)]
-struct StateBox {
-    magic: u64,
-    bytes: Vec<u8>,
-}
-
 /// The host's logger, callable from safe code.
 struct HostLogger {
     callback: unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
@@ -183,143 +159,19 @@ impl HostLogger {
     }
 }
 
-fn to_status(s: Status) -> fmi2Status {
+/// An `fmi2Status` from the shared layer's status.
+fn status(s: Status) -> fmi2Status {
     s as fmi2Status
 }
 
-/// The one trampoline: checks the instance pointer, logs the call with `args` (built only when
-/// `logCalls` is on), refuses it unless the table allows it in the instance's state, runs `body`
-/// with the safe instance, logs the returned status, and makes sure no panic leaves the function.
+/// The shared trampoline, answering with an `fmi2Status`.
 fn enter(
     c: fmi2Component,
     call: &Call,
     args: impl FnOnce() -> String,
     body: impl FnOnce(&mut Slot) -> Status,
 ) -> fmi2Status {
-    let Some(slot) = slot_of(c) else {
-        return to_status(Status::Error);
-    };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        if slot.instance.logs_calls() {
-            let args = args();
-            let sep = if args.is_empty() { "" } else { ": " };
-            slot.instance.trace(&format!("{}{sep}{args}", call.name));
-            slot.returned.clear();
-        }
-        match slot.instance.check_state(call) {
-            Ok(()) => body(slot),
-            Err(refused) => refused,
-        }
-    }));
-    let status = match result {
-        Ok(s) => s,
-        Err(payload) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                slot.instance
-                    .panicked(call.name, &*payload, "internal error in the FMI layer")
-            }));
-            Status::Error
-        }
-    };
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        if slot.instance.logs_calls() {
-            let sep = if slot.returned.is_empty() { "" } else { ", " };
-            let text = format!("{} -> {}{sep}{}", call.name, status.name(), slot.returned);
-            slot.instance.trace(&text);
-            slot.returned.clear();
-        }
-    }));
-    to_status(status)
-}
-
-fn slot_of<'a>(c: fmi2Component) -> Option<&'a mut Slot> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: a non-null fmi2Component comes from fmi2Instantiate (a Box<Slot>, magic first). The
-    // magic is read alone before the pointer is taken as a Slot: a best-effort guard against
-    // foreign or freed pointers.
-    if unsafe { (c as *const u64).read_unaligned() } != SLOT_MAGIC {
-        return None;
-    }
-    // SAFETY: the magic says this is our Slot; FMI forbids concurrent calls on one instance, so
-    // this is the only reference while the call runs.
-    Some(unsafe { &mut *(c as *mut Slot) })
-}
-
-/// A slice from a C array; `None` for a null pointer with a non-zero length.
-fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: the host passes arrays of length n (fmi2Functions.h); null was excluded above.
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: as in `slice`; the host owns the array and gives it to us for this call.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A C string argument; `None` for null or non-UTF-8.
-fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: FMI string arguments are NUL-terminated and live for the call.
-    unsafe { CStr::from_ptr(p) }.to_str().ok()
-}
-
-// ---- call logging (logCalls): arguments and results, briefly -------------------------------------
-
-/// At most this many elements of an array are shown.
-const SHOWN: usize = 8;
-
-/// `[a, b, c]`, or the first [`SHOWN`] and the count.
-fn brief(items: impl ExactSizeIterator<Item = String>) -> String {
-    let n = items.len();
-    let shown: Vec<String> = items.take(SHOWN).collect();
-    if n > SHOWN {
-        format!("[{}, ... ({n} in all)]", shown.join(", "))
-    } else {
-        format!("[{}]", shown.join(", "))
-    }
-}
-
-/// A host array for the log: its elements, or `null`.
-fn shown<T: std::fmt::Display>(p: *const T, n: size_t) -> String {
-    match slice(p, n) {
-        Some(xs) => brief(xs.iter().map(|x| x.to_string())),
-        None => "null".into(),
-    }
-}
-
-fn shown_strings(p: *const fmi2String, n: size_t) -> String {
-    match slice(p, n) {
-        Some(xs) => brief(xs.iter().map(|&s| match c_str(s) {
-            Some(t) => format!("{t:?}"),
-            None => "null".into(),
-        })),
-        None => "null".into(),
-    }
-}
-
-fn value_text(v: &Value) -> String {
-    match v {
-        Value::Real(x) => x.to_string(),
-        Value::Integer(i) => i.to_string(),
-        Value::Boolean(b) => b.to_string(),
-        Value::String(s) => format!("{s:?}"),
-    }
+    status(ffi::enter(c, call, args, body))
 }
 
 // ---- inquiry -------------------------------------------------------------------------------------
@@ -370,97 +222,55 @@ fn instantiate(
     functions: *const fmi2CallbackFunctions,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    const CALL: &str = "fmi2Instantiate";
     if functions.is_null() {
         return std::ptr::null_mut();
     }
     // SAFETY: non-null, and the host's struct has the fmi2CallbackFunctions layout.
     let functions = unsafe { &*functions };
-    let name_text = c_str(name).unwrap_or("");
+    let name = c_str(name);
     let host = functions.logger.map(|callback| HostLogger {
         callback,
         environment: functions.componentEnvironment,
-        name: CString::new(name_text).unwrap_or_default(),
+        name: CString::new(name.unwrap_or("")).unwrap_or_default(),
     });
     let logger: Logger = match host {
         Some(h) => Box::new(move |s, cat, msg| h.log(s, cat, msg)),
         None => Box::new(|_, _, _| {}),
     };
-    let fail = |logger: &Logger, msg: String| {
-        logger(Status::Error, "logStatusError", &format!("fmi2Instantiate: {msg}"));
-        std::ptr::null_mut()
-    };
-    if name_text.is_empty() {
-        return fail(&logger, "instanceName is null or empty: expected a name".into());
-    }
     let interface = match fmu_type {
         0 => Interface::ModelExchange,
         1 => Interface::CoSimulation,
         _ => {
-            return fail(
-                &logger,
-                format!("fmuType = {fmu_type}: expected fmi2ModelExchange (0) or fmi2CoSimulation (1)"),
-            )
+            let text = format!("{CALL}: fmuType = {fmu_type}: expected fmi2ModelExchange (0) or fmi2CoSimulation (1)");
+            logger(Status::Error, Category::Error.name(), &text);
+            return std::ptr::null_mut();
         }
     };
-    let Some(guid) = c_str(guid) else {
-        return fail(
-            &logger,
-            "fmuGUID is null: expected the GUID of modelDescription.xml".into(),
-        );
-    };
-    let Some(entry) = registry::by_guid(guid) else {
-        return fail(
-            &logger,
-            format!("fmuGUID {guid} is not the GUID of any model in this binary (stale modelDescription.xml?)"),
-        );
-    };
-    let resource_dir = match c_str(resources).map(file_uri_to_path) {
+    let resources = match c_str(resources).map(file_uri_to_path) {
         Some(Ok(p)) => Some(p),
         Some(Err(e)) => {
-            logger(
-                Status::Warning,
-                "logStatusWarning",
-                &format!("fmi2Instantiate: fmuResourceLocation: {e}; no resources"),
-            );
+            let text = format!("{CALL}: fmuResourceLocation: {e}; no resources");
+            logger(Status::Warning, Category::Warning.name(), &text);
             None
         }
         None => None,
     };
-    match Instance::new(
-        name_text,
-        guid,
+    ffi::instantiate(ffi::Request {
+        standard: Standard::Fmi2,
+        call: CALL,
+        name,
         interface,
-        entry.construct,
-        resource_dir,
-        logging_on != 0,
+        token: c_str(guid),
+        resources,
+        logging_on: logging_on != 0,
         logger,
-    ) {
-        Ok(instance) => Box::into_raw(Box::new(Slot {
-            magic: SLOT_MAGIC,
-            instance,
-            strings: Vec::new(),
-            returned: String::new(),
-        })) as fmi2Component,
-        Err((logger, e)) => fail(&logger, e),
-    }
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // The trampoline checks the pointer and the state and clears the magic; the Slot is freed after
-    // it returns, since it logs the call's end through the instance.
-    let cleared = enter(c, &machine::FREE_INSTANCE, String::new, |s| {
-        s.magic = 0;
-        Status::Ok
-    });
-    if cleared == to_status(Status::Ok) {
-        let _ = catch_unwind(|| {
-            // SAFETY: the pointer came from Box::into_raw in fmi2Instantiate and `enter` found our
-            // magic in it, which the body above cleared: it is freed once, a second free is refused
-            // by `slot_of`.
-            drop(unsafe { Box::from_raw(c as *mut Slot) });
-        });
-    }
+    ffi::free_instance(c, &machine::FREE_INSTANCE)
 }
 const _: fmi2FreeInstanceTYPE = fmi2FreeInstance;
 
@@ -471,26 +281,8 @@ pub extern "C" fn fmi2SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const CALL: Call = machine::SET_DEBUG_LOGGING;
-    let args = || {
-        format!(
-            "loggingOn = {loggingOn}, categories = {}",
-            shown_strings(categories, nCategories)
-        )
-    };
-    enter(c, &CALL, args, |s| {
-        let Some(list) = slice(categories, nCategories) else {
-            return s.instance.refuse(CALL.name, "categories is null but nCategories > 0");
-        };
-        let mut names = Vec::with_capacity(list.len());
-        for &p in list {
-            match c_str(p) {
-                Some(n) => names.push(n.to_string()),
-                None => return s.instance.refuse(CALL.name, "a category name is null or not UTF-8"),
-            }
-        }
-        s.instance.set_debug_logging(loggingOn != 0, &names)
-    })
+    let call = &machine::SET_DEBUG_LOGGING;
+    status(ffi::set_debug_logging(c, call, loggingOn != 0, nCategories, categories))
 }
 const _: fmi2SetDebugLoggingTYPE = fmi2SetDebugLogging;
 
@@ -512,8 +304,9 @@ pub extern "C" fn fmi2SetupExperiment(
         )
     };
     enter(c, &machine::SETUP_EXPERIMENT, args, |s| {
+        let stop = (stopTimeDefined != 0).then_some(stopTime);
         s.instance
-            .setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
+            .setup_experiment(machine::SETUP_EXPERIMENT.name, startTime, stop)
     })
 }
 const _: fmi2SetupExperimentTYPE = fmi2SetupExperiment;
@@ -529,7 +322,8 @@ const _: fmi2EnterInitializationModeTYPE = fmi2EnterInitializationMode;
 #[no_mangle]
 pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     enter(c, &machine::EXIT_INITIALIZATION_MODE, String::new, |s| {
-        s.instance.exit_initialization_mode()
+        s.instance
+            .exit_initialization_mode(machine::EXIT_INITIALIZATION_MODE.name)
     })
 }
 const _: fmi2ExitInitializationModeTYPE = fmi2ExitInitializationMode;
@@ -542,13 +336,15 @@ const _: fmi2TerminateTYPE = fmi2Terminate;
 
 #[no_mangle]
 pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    enter(c, &machine::RESET, String::new, |s| s.instance.reset())
+    enter(c, &machine::RESET, String::new, |s| {
+        s.instance.reset(machine::RESET.name)
+    })
 }
 const _: fmi2ResetTYPE = fmi2Reset;
 
 // ---- getting and setting variables ---------------------------------------------------------------
 
-/// The shared body of the four getters: `write` copies each value into the host's array.
+/// The shared getter body, FMI 2.0's way: one value a reference.
 fn get_values<T>(
     c: fmi2Component,
     call: &Call,
@@ -556,33 +352,11 @@ fn get_values<T>(
     vr: *const fmi2ValueReference,
     nvr: size_t,
     out: *mut T,
-    mut write: impl FnMut(&mut Slot, &mut T, Value),
+    write: impl FnMut(&mut Slot, &mut T, Value),
 ) -> fmi2Status {
-    let args = || format!("vr = {}", shown(vr, nvr));
-    enter(c, call, args, |s| {
-        if ty == VarType::String {
-            s.strings.clear();
-        }
-        let (Some(vrs), Some(out)) = (slice(vr, nvr), slice_mut(out, nvr)) else {
-            return s.instance.refuse(call.name, "vr or value is null but nvr > 0");
-        };
-        match s.instance.get(call.name, ty, vrs) {
-            Ok(values) => {
-                if s.instance.logs_calls() {
-                    s.returned = format!("value = {}", brief(values.iter().map(value_text)));
-                }
-                for (slot_out, v) in out.iter_mut().zip(values) {
-                    write(s, slot_out, v);
-                }
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    })
+    status(ffi::get_values(c, call, ty, vr, nvr, out, nvr, write))
 }
 
-/// The shared body of the four setters: `read` turns each host value into a [`Value`] (also to show
-/// the values for `logCalls`).
 fn set_values<T: Copy>(
     c: fmi2Component,
     call: &Call,
@@ -592,30 +366,7 @@ fn set_values<T: Copy>(
     input: *const T,
     read: impl Fn(T) -> Option<Value>,
 ) -> fmi2Status {
-    let args = || {
-        let values = match slice(input, nvr) {
-            Some(xs) => brief(xs.iter().map(|&x| read(x).map_or("null".into(), |v| value_text(&v)))),
-            None => "null".into(),
-        };
-        format!("vr = {}, value = {values}", shown(vr, nvr))
-    };
-    enter(c, call, args, |s| {
-        let (Some(vrs), Some(input)) = (slice(vr, nvr), slice(input, nvr)) else {
-            return s.instance.refuse(call.name, "vr or value is null but nvr > 0");
-        };
-        let mut values = Vec::with_capacity(input.len());
-        for (i, &x) in input.iter().enumerate() {
-            match read(x) {
-                Some(v) => values.push(v),
-                None => {
-                    return s
-                        .instance
-                        .refuse(call.name, &format!("value[{i}] is a null or non-UTF-8 string"))
-                }
-            }
-        }
-        s.instance.set(call.name, ty, vrs, values)
-    })
+    status(ffi::set_values(c, call, ty, (vr, nvr), (input, nvr), read))
 }
 
 #[no_mangle]
@@ -672,9 +423,7 @@ pub extern "C" fn fmi2GetString(
 ) -> fmi2Status {
     get_values(c, &machine::GET_STRING, VarType::String, vr, nvr, value, |s, o, v| {
         if let Value::String(text) = v {
-            let owned = CString::new(text.replace('\0', " ")).expect("NULs removed");
-            *o = owned.as_ptr();
-            s.strings.push(owned); // the heap buffer does not move with the CString
+            *o = ffi::hand_out(s, text);
         }
     })
 }
@@ -730,100 +479,21 @@ const _: fmi2SetStringTYPE = fmi2SetString;
 
 // ---- FMU state -----------------------------------------------------------------------------------
 
-/// The snapshot behind an fmi2FMUstate, if the pointer is one of ours.
-fn state_of<'a>(p: fmi2FMUstate) -> Option<&'a mut StateBox> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null FMU states come from fmi2GetFMUstate/fmi2DeSerializeFMUstate (Box<StateBox>,
-    // magic first); the magic is read alone first, to refuse foreign or freed pointers.
-    if unsafe { (p as *const u64).read_unaligned() } != STATE_MAGIC {
-        return None;
-    }
-    // SAFETY: the magic says this is our StateBox, owned by the host between calls.
-    Some(unsafe { &mut *(p as *mut StateBox) })
-}
-
-/// Stores `bytes` in the host's FMU state `target`: into the state it points to if that is one of
-/// ours (the host hands back a state to overwrite), else into a new one.
-fn put_state(target: &mut fmi2FMUstate, bytes: Vec<u8>) {
-    match state_of(*target) {
-        Some(existing) => existing.bytes = bytes,
-        None => {
-            *target = Box::into_raw(Box::new(StateBox {
-                magic: STATE_MAGIC,
-                bytes,
-            })) as fmi2FMUstate
-        }
-    }
-}
-
 #[no_mangle]
 pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    const CALL: Call = machine::GET_FMU_STATE;
-    enter(
-        c,
-        &CALL,
-        || format!("FMUstate = {FMUstate:?}"),
-        |s| {
-            let Some(target) = slice_mut(FMUstate, 1).and_then(|t| t.first_mut()) else {
-                return s
-                    .instance
-                    .refuse(CALL.name, "FMUstate is null: expected a pointer to an fmi2FMUstate");
-            };
-            put_state(target, s.instance.snapshot());
-            Status::Ok
-        },
-    )
+    status(ffi::get_fmu_state(c, &machine::GET_FMU_STATE, FMUstate))
 }
 const _: fmi2GetFMUstateTYPE = fmi2GetFMUstate;
 
 #[no_mangle]
 pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    const CALL: Call = machine::SET_FMU_STATE;
-    enter(
-        c,
-        &CALL,
-        || format!("FMUstate = {FMUstate:?}"),
-        |s| match state_of(FMUstate) {
-            Some(b) => s.instance.restore(CALL.name, &b.bytes),
-            None => s
-                .instance
-                .refuse(CALL.name, "FMUstate is null or not a state made by this FMU"),
-        },
-    )
+    status(ffi::set_fmu_state(c, &machine::SET_FMU_STATE, FMUstate))
 }
 const _: fmi2SetFMUstateTYPE = fmi2SetFMUstate;
 
 #[no_mangle]
 pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    const CALL: Call = machine::FREE_FMU_STATE;
-    enter(
-        c,
-        &CALL,
-        || format!("FMUstate = {FMUstate:?}"),
-        |s| {
-            let Some(target) = slice_mut(FMUstate, 1).and_then(|t| t.first_mut()) else {
-                return s
-                    .instance
-                    .refuse(CALL.name, "FMUstate is null: expected a pointer to an fmi2FMUstate");
-            };
-            if target.is_null() {
-                return Status::Ok; // nothing to free
-            }
-            let Some(b) = state_of(*target) else {
-                return s
-                    .instance
-                    .refuse(CALL.name, "*FMUstate is not a state made by this FMU");
-            };
-            b.magic = 0;
-            // SAFETY: the pointer came from Box::into_raw in fmi2GetFMUstate/fmi2DeSerializeFMUstate;
-            // its magic is cleared and the host's pointer nulled, so it is freed once.
-            drop(unsafe { Box::from_raw(*target as *mut StateBox) });
-            *target = std::ptr::null_mut();
-            Status::Ok
-        },
-    )
+    status(ffi::free_fmu_state(c, &machine::FREE_FMU_STATE, FMUstate))
 }
 const _: fmi2FreeFMUstateTYPE = fmi2FreeFMUstate;
 
@@ -833,24 +503,12 @@ pub extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut size_t,
 ) -> fmi2Status {
-    const CALL: Call = machine::SERIALIZED_FMU_STATE_SIZE;
-    enter(
+    status(ffi::serialized_size(
         c,
-        &CALL,
-        || format!("FMUstate = {FMUstate:?}"),
-        |s| {
-            let (Some(b), Some(out)) = (state_of(FMUstate), slice_mut(size, 1)) else {
-                return s
-                    .instance
-                    .refuse(CALL.name, "FMUstate is not a state made by this FMU, or size is null");
-            };
-            out[0] = b.bytes.len();
-            if s.instance.logs_calls() {
-                s.returned = format!("size = {}", out[0]);
-            }
-            Status::Ok
-        },
-    )
+        &machine::SERIALIZED_FMU_STATE_SIZE,
+        FMUstate,
+        size,
+    ))
 }
 const _: fmi2SerializedFMUstateSizeTYPE = fmi2SerializedFMUstateSize;
 
@@ -861,30 +519,8 @@ pub extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: size_t,
 ) -> fmi2Status {
-    const CALL: Call = machine::SERIALIZE_FMU_STATE;
-    enter(
-        c,
-        &CALL,
-        || format!("FMUstate = {FMUstate:?}, size = {size}"),
-        |s| {
-            let Some(b) = state_of(FMUstate) else {
-                return s
-                    .instance
-                    .refuse(CALL.name, "FMUstate is null or not a state made by this FMU");
-            };
-            if size < b.bytes.len() {
-                return s.instance.refuse(
-                    CALL.name,
-                    &format!("size = {size}: the state needs {} bytes", b.bytes.len()),
-                );
-            }
-            let Some(out) = slice_mut(serializedState as *mut u8, b.bytes.len()) else {
-                return s.instance.refuse(CALL.name, "serializedState is null");
-            };
-            out.copy_from_slice(&b.bytes);
-            Status::Ok
-        },
-    )
+    let call = &machine::SERIALIZE_FMU_STATE;
+    status(ffi::serialize(c, call, FMUstate, serializedState as *mut u8, size))
 }
 const _: fmi2SerializeFMUstateTYPE = fmi2SerializeFMUstate;
 
@@ -895,24 +531,8 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
     size: size_t,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const CALL: Call = machine::DESERIALIZE_FMU_STATE;
-    enter(
-        c,
-        &CALL,
-        || format!("size = {size}, FMUstate = {FMUstate:?}"),
-        |s| {
-            let (Some(bytes), Some(target)) = (slice(serializedState as *const u8, size), slice_mut(FMUstate, 1))
-            else {
-                return s.instance.refuse(CALL.name, "serializedState or FMUstate is null");
-            };
-            // Check the bytes now, so a corrupt state is refused here and not only when it is set.
-            if let Err(e) = s.instance.check_snapshot(bytes) {
-                return s.instance.refuse(CALL.name, &format!("rejected serialized state: {e}"));
-            }
-            put_state(&mut target[0], bytes.to_vec());
-            Status::Ok
-        },
-    )
+    let call = &machine::DESERIALIZE_FMU_STATE;
+    status(ffi::deserialize(c, call, serializedState as *const u8, size, FMUstate))
 }
 const _: fmi2DeSerializeFMUstateTYPE = fmi2DeSerializeFMUstate;
 
@@ -946,7 +566,7 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
         ) else {
             return s.instance.refuse(CALL.name, "a null array with a non-zero length");
         };
-        match s.instance.directional_derivative(unknowns, knowns, dv) {
+        match s.instance.directional_derivative(CALL.name, unknowns, knowns, dv) {
             Ok(d) => {
                 out.copy_from_slice(&d);
                 if s.instance.logs_calls() {
@@ -1010,7 +630,8 @@ pub extern "C" fn fmi2DoStep(
         )
     };
     enter(c, &machine::DO_STEP, args, |s| {
-        s.instance.do_step(currentCommunicationPoint, communicationStepSize)
+        s.instance
+            .do_step(machine::DO_STEP.name, currentCommunicationPoint, communicationStepSize)
     })
 }
 const _: fmi2DoStepTYPE = fmi2DoStep;
@@ -1123,6 +744,8 @@ const _: fmi2GetStringStatusTYPE = fmi2GetStringStatus;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::instance::Instance;
+    use crate::registry;
     use std::sync::{Arc, Mutex};
 
     type Messages = Arc<Mutex<Vec<(Status, String, String)>>>;
@@ -1137,6 +760,7 @@ mod tests {
         let instance = Instance::new(
             "t",
             &guid,
+            Standard::Fmi2,
             Interface::CoSimulation,
             entry.construct,
             None,
@@ -1145,20 +769,14 @@ mod tests {
         )
         .map_err(|e| e.1)
         .unwrap();
-        let slot = Box::new(Slot {
-            magic: SLOT_MAGIC,
-            instance,
-            strings: Vec::new(),
-            returned: String::new(),
-        });
-        (Box::into_raw(slot) as fmi2Component, log)
+        (ffi::new_slot(instance), log)
     }
 
     #[test]
     fn a_panic_in_the_trampoline_is_caught_and_its_message_logged() {
         let (c, log) = component(false);
-        let status = enter(c, &machine::RESET, String::new, |_| panic!("broken {}", "layer"));
-        assert_eq!(status, to_status(Status::Error));
+        let got = enter(c, &machine::RESET, String::new, |_| panic!("broken {}", "layer"));
+        assert_eq!(got, status(Status::Error));
         let (st, category, text) = log.lock().unwrap().last().cloned().unwrap();
         assert_eq!((st, category.as_str()), (Status::Error, "logStatusError"));
         assert_eq!(
@@ -1166,7 +784,7 @@ mod tests {
             "panic in fmi2Reset: broken layer; internal error in the FMI layer"
         );
         // The instance still works.
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), to_status(Status::Ok));
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), status(Status::Ok));
         fmi2FreeInstance(c);
     }
 
@@ -1174,7 +792,7 @@ mod tests {
     fn the_table_is_checked_before_the_body_runs() {
         let (c, log) = component(true);
         let mut ran = false;
-        let status = enter(
+        let got = enter(
             c,
             &machine::DO_STEP,
             || "x = 1".into(),
@@ -1184,7 +802,7 @@ mod tests {
             },
         );
         assert!(!ran);
-        assert_eq!(status, to_status(Status::Error));
+        assert_eq!(got, status(Status::Error));
         let messages: Vec<String> = log.lock().unwrap().iter().map(|m| m.2.clone()).collect();
         assert_eq!(
             messages,
@@ -1200,19 +818,9 @@ mod tests {
             machine::SERIALIZED_FMU_STATE_SIZE,
             machine::FREE_FMU_STATE,
         ] {
-            assert!(call.allows(crate::fmi2::machine::State::Error));
-            assert!(!call.allows(crate::fmi2::machine::State::Fatal));
+            assert!(call.allows(crate::fmi::machine::State::Error));
+            assert!(!call.allows(crate::fmi::machine::State::Fatal));
         }
         fmi2FreeInstance(c);
-    }
-
-    #[test]
-    fn brief_shortens_long_arrays() {
-        let xs: Vec<u32> = (0..3).collect();
-        assert_eq!(shown(xs.as_ptr(), 3), "[0, 1, 2]");
-        assert_eq!(shown::<f64>(std::ptr::null(), 2), "null");
-        assert_eq!(shown::<f64>(std::ptr::null(), 0), "[]");
-        let ys: Vec<u32> = (0..20).collect();
-        assert_eq!(shown(ys.as_ptr(), 20), "[0, 1, 2, 3, 4, 5, 6, 7, ... (20 in all)]");
     }
 }

@@ -2,9 +2,11 @@
 //! trampoline, pointer checks and safe instance as the common and co-simulation ones.
 #![allow(non_snake_case, non_camel_case_types)]
 
-use super::{brief, enter, shown, slice, slice_mut, Call, Status};
+use super::{enter, shown, slice, slice_mut, Call, Status};
 use super::{fmi2Boolean, fmi2Component, fmi2Real, fmi2Status};
-use crate::fmi2::machine;
+use crate::fmi::ffi;
+use crate::fmi::instance::Instance;
+use crate::fmi2::calls as machine;
 use libc::size_t;
 
 /// fmi2EventInfo.
@@ -91,7 +93,7 @@ pub extern "C" fn fmi2CompletedIntegratorStep(
                 .instance
                 .refuse(CALL.name, "enterEventMode or terminateSimulation is null");
         };
-        let status = s.instance.completed_integrator_step();
+        let status = s.instance.completed_integrator_step(CALL.name);
         *event = flag(false);
         *terminate = flag(false);
         status
@@ -105,7 +107,7 @@ pub extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
         c,
         &machine::SET_TIME,
         || format!("time = {time}"),
-        |s| s.instance.set_time(time),
+        |s| s.instance.set_time(machine::SET_TIME.name, time),
     )
 }
 const _: fmi2SetTimeTYPE = fmi2SetTime;
@@ -121,57 +123,46 @@ pub extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, 
             let Some(x) = slice(x, nx) else {
                 return s.instance.refuse(CALL.name, "x is null but nx > 0");
             };
-            s.instance.set_continuous_states(x)
+            s.instance.set_continuous_states(CALL.name, x)
         },
     )
 }
 const _: fmi2SetContinuousStatesTYPE = fmi2SetContinuousStates;
 
-/// The shared body of the four getters of a state-sized (or indicator-sized) array.
 fn get_array(
     c: fmi2Component,
     call: &Call,
     out: *mut fmi2Real,
     n: size_t,
-    get: impl FnOnce(&mut crate::fmi2::instance::Instance, &mut [f64]) -> Status,
+    get: impl FnOnce(&mut Instance, &str, &mut [f64]) -> Status,
 ) -> fmi2Status {
-    enter(
-        c,
-        call,
-        || format!("n = {n}"),
-        |s| {
-            let Some(out) = slice_mut(out, n) else {
-                return s.instance.refuse(call.name, "the array is null but its length > 0");
-            };
-            let status = get(&mut s.instance, out);
-            if status == Status::Ok && s.instance.logs_calls() {
-                s.returned = brief(out.iter().map(|x| x.to_string()));
-            }
-            status
-        },
-    )
+    ffi::get_array(c, call, out, n, get) as fmi2Status
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: size_t) -> fmi2Status {
-    get_array(c, &machine::GET_DERIVATIVES, derivatives, nx, |i, out| {
-        i.get_derivatives(out)
+    get_array(c, &machine::GET_DERIVATIVES, derivatives, nx, |i, call, out| {
+        i.get_derivatives(call, out)
     })
 }
 const _: fmi2GetDerivativesTYPE = fmi2GetDerivatives;
 
 #[no_mangle]
 pub extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: size_t) -> fmi2Status {
-    get_array(c, &machine::GET_EVENT_INDICATORS, eventIndicators, ni, |i, out| {
-        i.get_event_indicators(out)
-    })
+    get_array(
+        c,
+        &machine::GET_EVENT_INDICATORS,
+        eventIndicators,
+        ni,
+        |i, call, out| i.get_event_indicators(call, out),
+    )
 }
 const _: fmi2GetEventIndicatorsTYPE = fmi2GetEventIndicators;
 
 #[no_mangle]
 pub extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-    get_array(c, &machine::GET_CONTINUOUS_STATES, x, nx, |i, out| {
-        i.get_continuous_states(out)
+    get_array(c, &machine::GET_CONTINUOUS_STATES, x, nx, |i, call, out| {
+        i.get_continuous_states(call, out)
     })
 }
 const _: fmi2GetContinuousStatesTYPE = fmi2GetContinuousStates;
@@ -187,7 +178,7 @@ pub extern "C" fn fmi2GetNominalsOfContinuousStates(
         &machine::GET_NOMINALS_OF_CONTINUOUS_STATES,
         x_nominal,
         nx,
-        |i, out| i.get_nominals(out),
+        |i, call, out| i.get_nominals(call, out),
     )
 }
 const _: fmi2GetNominalsOfContinuousStatesTYPE = fmi2GetNominalsOfContinuousStates;

@@ -1,155 +1,25 @@
-//! The FMI 2.0 state machines of co-simulation (section 4.2.4) and model exchange (section 3.2.3)
-//! as data: the states of both, and the one table of calls, each fmi2 function's name with the
-//! states it is allowed in. The trampoline in `exports` checks every call against this table before
-//! anything else runs. The two interfaces share Instantiated, InitializationMode, Terminated, Error
-//! and Fatal; the step states are co-simulation's alone and the event and continuous-time modes
-//! model exchange's, so a call of one interface is refused by the states of an instance of the other.
+//! The FMI 2.0 table of calls (sections 4.2.4 and 3.2.3, the calling sequences): every fmi2
+//! function that takes an instance, with the states it is allowed in. The trampoline checks each
+//! call against its entry here before anything else runs.
 
-/// The states of FMI 2.0 co-simulation and model exchange. `StepInProgress` never arises: every
-/// step completes before fmi2DoStep returns. The values are bits of a [`Call::allowed`] mask; they
-/// are also the state's code in a serialized FMU state.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum State {
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepComplete = 4,
-    StepFailed = 8,
-    StepCanceled = 16,
-    Terminated = 32,
-    Error = 64,
-    Fatal = 128,
-    EventMode = 256,
-    ContinuousTimeMode = 512,
-}
-
-impl State {
-    pub const ALL: [State; 10] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::StepCanceled,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-        State::EventMode,
-        State::ContinuousTimeMode,
-    ];
-
-    pub fn from_bits(b: u16) -> Option<State> {
-        State::ALL.into_iter().find(|s| *s as u16 == b)
-    }
-}
-
-/// The interface an instance was instantiated for (fmi2Type).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Interface {
-    ModelExchange = 0,
-    CoSimulation = 1,
-}
-
-impl Interface {
-    pub fn name(self) -> &'static str {
-        match self {
-            Interface::ModelExchange => "fmi2ModelExchange",
-            Interface::CoSimulation => "fmi2CoSimulation",
-        }
-    }
-}
-
-/// One fmi2 function: its C name, the states it may be called in (a bit mask of [`State`]s), and
-/// the one interface it belongs to, if it is not common to both.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Call {
-    pub name: &'static str,
-    pub allowed: u16,
-    pub only: Option<Interface>,
-}
-
-impl Call {
-    pub fn allows(&self, state: State) -> bool {
-        self.allowed & state as u16 != 0
-    }
-
-    /// The allowed states in words, for the message that refuses a call.
-    pub fn expected(&self) -> String {
-        let names: Vec<String> = State::ALL
-            .iter()
-            .filter(|s| self.allows(**s))
-            .map(|s| format!("{s:?}"))
-            .collect();
-        if names.is_empty() {
-            // fmi2CancelStep: only StepInProgress, which this FMU never enters.
-            "a step in progress, and fmi2DoStep always completes before it returns".into()
-        } else {
-            names.join(" or ")
-        }
-    }
-}
-
-const fn mask(states: &[State]) -> u16 {
-    let mut bits = 0;
-    let mut i = 0;
-    while i < states.len() {
-        bits |= states[i] as u16;
-        i += 1;
-    }
-    bits
-}
+use crate::fmi::machine::{
+    self, mask, Call, Interface, State::*, GETTERS, LIVE, ME_AFTER_INIT, RUNNING, SETTERS, SET_REALS,
+};
+use crate::fmi::Standard::Fmi2;
 
 const fn call(name: &'static str, allowed: u16) -> Call {
-    Call {
-        name,
-        allowed,
-        only: None,
-    }
+    machine::call(Fmi2, name, allowed, None)
 }
 
 const fn cs(name: &'static str, allowed: u16) -> Call {
-    Call {
-        name,
-        allowed,
-        only: Some(Interface::CoSimulation),
-    }
+    machine::call(Fmi2, name, allowed, Some(Interface::CoSimulation))
 }
 
 const fn me(name: &'static str, allowed: u16) -> Call {
-    Call {
-        name,
-        allowed,
-        only: Some(Interface::ModelExchange),
-    }
+    machine::call(Fmi2, name, allowed, Some(Interface::ModelExchange))
 }
 
-use State::*;
-
-/// Every state but Fatal: reset, free, FMU state and logging calls.
-const LIVE: u16 = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    EventMode,
-    ContinuousTimeMode,
-]);
-/// Once initialisation has begun.
-const GETTERS: u16 = LIVE & !(Instantiated as u16);
-/// fmi2SetReal: in continuous-time mode too (for continuous inputs only, which the instance checks).
-const SET_REALS: u16 = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    EventMode,
-    ContinuousTimeMode,
-]);
-/// fmi2SetInteger, -Boolean, -String: not in continuous-time mode (section 3.2.3).
-const SETTERS: u16 = mask(&[Instantiated, InitializationMode, StepComplete, EventMode]);
 const STATUS: u16 = mask(&[StepComplete, StepFailed, StepCanceled, Terminated]);
-/// Model exchange, once initialisation is over and until the instance is freed.
-const ME_AFTER_INIT: u16 = mask(&[EventMode, ContinuousTimeMode, Terminated, Error]);
 
 // ---- the table (FMI 2.0, sections 4.2.4 and 3.2.3, the calling sequences) --------------------------
 
@@ -158,10 +28,7 @@ pub const FREE_INSTANCE: Call = call("fmi2FreeInstance", LIVE);
 pub const SETUP_EXPERIMENT: Call = call("fmi2SetupExperiment", mask(&[Instantiated]));
 pub const ENTER_INITIALIZATION_MODE: Call = call("fmi2EnterInitializationMode", mask(&[Instantiated]));
 pub const EXIT_INITIALIZATION_MODE: Call = call("fmi2ExitInitializationMode", mask(&[InitializationMode]));
-pub const TERMINATE: Call = call(
-    "fmi2Terminate",
-    mask(&[StepComplete, StepFailed, StepCanceled, EventMode, ContinuousTimeMode]),
-);
+pub const TERMINATE: Call = call("fmi2Terminate", RUNNING);
 pub const RESET: Call = call("fmi2Reset", LIVE);
 pub const GET_REAL: Call = call("fmi2GetReal", GETTERS);
 pub const GET_INTEGER: Call = call("fmi2GetInteger", GETTERS);
@@ -185,7 +52,12 @@ pub const GET_REAL_OUTPUT_DERIVATIVES: Call = cs(
 );
 pub const DO_STEP: Call = cs("fmi2DoStep", mask(&[StepComplete]));
 /// Allowed only in StepInProgress, which never arises here: always refused.
-pub const CANCEL_STEP: Call = cs("fmi2CancelStep", mask(&[]));
+pub const CANCEL_STEP: Call = machine::never(
+    Fmi2,
+    "fmi2CancelStep",
+    Some(Interface::CoSimulation),
+    "only a step in progress can be canceled, and fmi2DoStep always completes before it returns",
+);
 pub const GET_STATUS: Call = cs("fmi2GetStatus", STATUS);
 pub const GET_REAL_STATUS: Call = cs("fmi2GetRealStatus", STATUS);
 pub const GET_INTEGER_STATUS: Call = cs("fmi2GetIntegerStatus", STATUS);
@@ -256,13 +128,10 @@ pub const ALL_CALLS: [Call; 41] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::machine::State;
 
     #[test]
-    fn state_bits_round_trip_and_names_are_unique() {
-        for s in State::ALL {
-            assert_eq!(State::from_bits(s as u16), Some(s));
-        }
-        assert_eq!(State::from_bits(3), None);
+    fn names_are_unique() {
         let mut names: Vec<_> = ALL_CALLS.iter().map(|c| c.name).collect();
         names.sort();
         names.dedup();

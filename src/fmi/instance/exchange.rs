@@ -27,11 +27,26 @@ impl Instance {
 
     /// Refuses an array whose length is not the model's count of `what`.
     fn check_length(&self, call: &str, arg: &str, n: usize, expected: usize, what: &str) -> Result<(), Refused> {
+        let arg = match (self.standard, arg) {
+            (Standard::Fmi3, "nx") => "nContinuousStates",
+            (Standard::Fmi3, "ni") => "nEventIndicators",
+            _ => arg,
+        };
         if n == expected {
             Ok(())
         } else {
             Err(self.refuse(call, &format!("{arg} = {n}: this model has {expected} {what}")))
         }
+    }
+
+    /// The number of continuous states.
+    pub fn state_count(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// The number of event indicators.
+    pub fn event_indicator_count(&self) -> usize {
+        self.model.info().event_indicators.len()
     }
 
     pub(super) fn is_local_derivative(&self, vr: u32) -> bool {
@@ -87,12 +102,9 @@ impl Instance {
         self.compute_derivatives(call, &mut dx)
     }
 
-    pub fn set_time(&mut self, time: f64) -> Status {
+    pub fn set_time(&mut self, call: &str, time: f64) -> Status {
         if !time.is_finite() {
-            return self.refuse(
-                machine::SET_TIME.name,
-                &format!("time = {time}: expected a finite number"),
-            );
+            return self.refuse(call, &format!("time = {time}: expected a finite number"));
         }
         self.time = time;
         self.dirty = true;
@@ -100,85 +112,80 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        const CALL: &str = machine::SET_CONTINUOUS_STATES.name;
+    pub fn set_continuous_states(&mut self, call: &str, x: &[f64]) -> Status {
         let pairs = self.state_pairs();
-        if let Err(s) = self.check_length(CALL, "nx", x.len(), pairs.len(), "continuous states") {
+        if let Err(s) = self.check_length(call, "nx", x.len(), pairs.len(), "continuous states") {
             return s;
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             let name = self.table()[pairs[i].0 as usize].name;
-            return self.refuse(CALL, &format!("x[{i}] ({name}) = {}: expected a finite number", x[i]));
+            return self.refuse(call, &format!("x[{i}] ({name}) = {}: expected a finite number", x[i]));
         }
         let (model, values, time) = (&mut self.model, &self.values, self.time);
         match catch_unwind(AssertUnwindSafe(|| model.set_states(values, time, x))) {
             Ok(Ok(())) => {}
-            Ok(Err(e)) => return self.refuse(CALL, &e),
-            Err(p) => return self.panicked(CALL, &*p, "in the model taking the states"),
+            Ok(Err(e)) => return self.refuse(call, &e),
+            Err(p) => return self.panicked(call, &*p, "in the model taking the states"),
         }
         self.dirty = true;
         self.derivatives_fresh = false;
         Status::Ok
     }
 
-    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
-        const CALL: &str = machine::GET_DERIVATIVES.name;
+    pub fn get_derivatives(&mut self, call: &str, dx: &mut [f64]) -> Status {
         let n = self.state_pairs().len();
-        if let Err(s) = self.check_length(CALL, "nx", dx.len(), n, "continuous states") {
+        if let Err(s) = self.check_length(call, "nx", dx.len(), n, "continuous states") {
             return s;
         }
-        match self.compute_derivatives(CALL, dx) {
+        match self.compute_derivatives(call, dx) {
             Ok(()) => Status::Ok,
             Err(s) => s,
         }
     }
 
-    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
-        const CALL: &str = machine::GET_CONTINUOUS_STATES.name;
+    pub fn get_continuous_states(&mut self, call: &str, x: &mut [f64]) -> Status {
         let n = self.state_pairs().len();
-        if let Err(s) = self.check_length(CALL, "nx", x.len(), n, "continuous states") {
+        if let Err(s) = self.check_length(call, "nx", x.len(), n, "continuous states") {
             return s;
         }
-        if let Err(s) = self.initialized_for(CALL) {
+        if let Err(s) = self.initialized_for(call) {
             return s;
         }
         let states = self.model.states();
         if states.len() != n {
-            return self.refuse(CALL, &format!("the model gave {} states for {n}", states.len()));
+            return self.refuse(call, &format!("the model gave {} states for {n}", states.len()));
         }
         x.copy_from_slice(&states);
         Status::Ok
     }
 
-    pub fn get_nominals(&mut self, nominals: &mut [f64]) -> Status {
-        const CALL: &str = machine::GET_NOMINALS_OF_CONTINUOUS_STATES.name;
+    pub fn get_nominals(&mut self, call: &str, nominals: &mut [f64]) -> Status {
         let n = self.state_pairs().len();
-        if let Err(s) = self.check_length(CALL, "nx", nominals.len(), n, "continuous states") {
+        if let Err(s) = self.check_length(call, "nx", nominals.len(), n, "continuous states") {
             return s;
         }
         let given = self.model.nominals();
         if given.len() != n || given.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-            return self.refuse(CALL, &format!("the model gave nominals {given:?} for {n} states"));
+            return self.refuse(call, &format!("the model gave nominals {given:?} for {n} states"));
         }
         nominals.copy_from_slice(&given);
         Status::Ok
     }
 
-    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Status {
-        const CALL: &str = machine::GET_EVENT_INDICATORS.name;
+    pub fn get_event_indicators(&mut self, call: &str, z: &mut [f64]) -> Status {
         let n = self.model.info().event_indicators.len();
-        if let Err(s) = self.check_length(CALL, "ni", z.len(), n, "event indicators") {
+        if let Err(s) = self.check_length(call, "ni", z.len(), n, "event indicators") {
             return s;
         }
-        if let Err(s) = self.initialized_for(CALL) {
+        if let Err(s) = self.initialized_for(call) {
             return s;
         }
         let (model, values, time) = (&mut self.model, &self.values, self.time);
         match catch_unwind(AssertUnwindSafe(|| model.event_indicators(values, time, z))) {
             Ok(Ok(())) if z.iter().all(|v| v.is_finite()) => Status::Ok,
-            Ok(Ok(())) => self.refuse(CALL, &format!("event indicators {z:?}: not all finite")),
-            Ok(Err(e)) => self.refuse(CALL, &e),
-            Err(p) => self.panicked(CALL, &*p, "in the model's event indicators"),
+            Ok(Ok(())) => self.refuse(call, &format!("event indicators {z:?}: not all finite")),
+            Ok(Err(e)) => self.refuse(call, &e),
+            Err(p) => self.panicked(call, &*p, "in the model's event indicators"),
         }
     }
 
@@ -199,9 +206,8 @@ impl Instance {
 
     /// The host's solver accepted a step: the model's messages (surfacing, a regime's change) go
     /// out as in co-simulation. Never asks for an event or the end of the simulation.
-    pub fn completed_integrator_step(&mut self) -> Status {
-        const CALL: &str = machine::COMPLETED_INTEGRATOR_STEP.name;
-        if let Err(s) = self.refresh(CALL) {
+    pub fn completed_integrator_step(&mut self, call: &str) -> Status {
+        if let Err(s) = self.refresh(call) {
             return s;
         }
         let mut log = Log::default();
@@ -210,7 +216,7 @@ impl Instance {
         self.forward(log);
         match result {
             Ok(()) => Status::Ok,
-            Err(p) => self.panicked(CALL, &*p, "in the model after a completed step"),
+            Err(p) => self.panicked(call, &*p, "in the model after a completed step"),
         }
     }
 
@@ -223,33 +229,33 @@ impl Instance {
     /// a copy of the model, whatever the number of knowns).
     pub fn directional_derivative(
         &mut self,
+        call: &str,
         unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
     ) -> Result<Vec<f64>, Refused> {
-        const CALL: &str = machine::GET_DIRECTIONAL_DERIVATIVE.name;
         let pairs = self.pairs.clone();
         let me = self.interface == Interface::ModelExchange;
         let state_index = |vr: u32| pairs.iter().position(|p| p.0 == vr);
         let derivative_index = |vr: u32| pairs.iter().position(|p| p.1 == vr);
         for &vr in knowns {
-            let var = self.variable(CALL, vr, VarType::Real)?;
+            let var = self.variable(call, vr, VarType::Real)?;
             let is_state = me && state_index(vr).is_some();
             if var.causality != Causality::Input && !is_state {
                 let allowed = if me { "inputs and continuous states" } else { "inputs" };
                 return Err(self.refuse(
-                    CALL,
+                    call,
                     &format!("known {} (value reference {vr}) is not one of the {allowed}", var.name),
                 ));
             }
         }
         for &vr in unknowns {
-            let var = self.variable(CALL, vr, VarType::Real)?;
+            let var = self.variable(call, vr, VarType::Real)?;
             let is_derivative = me && derivative_index(vr).is_some();
             if var.causality != Causality::Output && !is_derivative {
                 let allowed = if me { "outputs and state derivatives" } else { "outputs" };
                 return Err(self.refuse(
-                    CALL,
+                    call,
                     &format!(
                         "unknown {} (value reference {vr}) is not one of the {allowed}",
                         var.name
@@ -259,12 +265,12 @@ impl Instance {
         }
         if let Some(i) = dv_known.iter().position(|v| !v.is_finite()) {
             return Err(self.refuse(
-                CALL,
+                call,
                 &format!("dvKnown[{i}] = {}: expected a finite number", dv_known[i]),
             ));
         }
         if matches!(self.state, State::InitializationMode) {
-            self.initialize_transactionally(CALL)?;
+            self.initialize_transactionally(call)?;
         }
         let direction = Direction {
             knowns: knowns.iter().map(|&vr| (vr, state_index(vr))).collect(),
@@ -280,9 +286,9 @@ impl Instance {
         }));
         match result {
             Ok(Ok(d)) if d.iter().all(|v| v.is_finite()) => Ok(d),
-            Ok(Ok(d)) => Err(self.refuse(CALL, &format!("the directional derivative {d:?} is not finite"))),
-            Ok(Err(e)) => Err(self.refuse(CALL, &format!("could not compute the directional derivative: {e}"))),
-            Err(p) => Err(self.panicked(CALL, &*p, "computing the directional derivative; nothing was changed")),
+            Ok(Ok(d)) => Err(self.refuse(call, &format!("the directional derivative {d:?} is not finite"))),
+            Ok(Err(e)) => Err(self.refuse(call, &format!("could not compute the directional derivative: {e}"))),
+            Err(p) => Err(self.panicked(call, &*p, "computing the directional derivative; nothing was changed")),
         }
     }
 

@@ -1,23 +1,24 @@
-//! One FMU instance in safe Rust: the FMI 2.0 co-simulation state machine (the transitions; which
-//! call is allowed in which state is the table in `machine`, checked by the trampoline in `exports`
-//! before any method here runs), the checks on every call, and the bookkeeping between the host and
-//! the model. The C entry points in `exports` only convert arguments and call these methods.
+//! One FMU instance in safe Rust, for either standard and either interface: the state machine's
+//! transitions (which call is allowed in which state is the standard's table of calls, checked by
+//! the trampoline in `ffi` before any method here runs), the checks on every call, and the
+//! bookkeeping between the host and the model. The C entry points only convert arguments and call
+//! these methods, passing their own name for the messages.
 //!
 //! A rejected call (wrong state, unknown or wrong-typed value reference, NaN, out of range, bad step,
 //! a step past the stop time) returns `Error` with a log message and changes nothing, so a host can
 //! correct itself and go on. A step that fails inside the model, or gives a NaN or infinite output,
 //! is rolled back to its start; outputs that would not be finite are never handed out with fmi2OK.
 
-use super::machine::{self, Call, Interface, State};
+use super::machine::{Call, Interface, State};
 use super::state::{self, Snapshot};
-use super::{Category, Status};
+use super::{Category, Standard, Status};
 use crate::model::{Constructor, Log, Message, Model, StepError};
 use crate::variables::{check_value, Causality, Value, Values, VarType, Variability, Variable};
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
-/// How far past the stop time of fmi2SetupExperiment a step may end: 1e-9 relative to the stop time
+/// How far past the stop time of the experiment a step may end: 1e-9 relative to the stop time
 /// (absolute below 1 s), the same roundoff the communication point is allowed, so a host that sums
 /// its step sizes still reaches the stop time.
 const STOP_TOLERANCE: f64 = 1e-9;
@@ -46,11 +47,15 @@ pub enum StatusKind {
 }
 
 mod exchange;
+mod served;
 pub use exchange::EventInfo;
+pub use served::fmi3_type;
 
 pub struct Instance {
     pub name: String,
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) the host instantiated with.
     guid: String,
+    standard: Standard,
     interface: Interface,
     construct: Constructor,
     resources: Option<PathBuf>,
@@ -71,6 +76,9 @@ pub struct Instance {
     /// Their values before the step in progress (the undo record), kept between steps so that
     /// taking it allocates nothing.
     undo: Vec<Value>,
+    /// FMI 3.0: what each value reference stands for (arrays, time, event indicators); empty for
+    /// FMI 2.0, whose references are the table's.
+    served: Vec<served::Served>,
     /// Inputs or parameters changed since the outputs were last computed.
     dirty: bool,
     /// The local derivative variables in `values` belong to the current states, time and inputs
@@ -90,10 +98,12 @@ pub struct Instance {
 type Refused = Status;
 
 impl Instance {
-    /// fmi2Instantiate, after the C layer has found the model by GUID and decoded the resource URI.
+    /// Instantiation, after the C layer has found the model by GUID or token and the resources.
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         name: &str,
         guid: &str,
+        standard: Standard,
         interface: Interface,
         construct: Constructor,
         resources: Option<PathBuf>,
@@ -104,11 +114,18 @@ impl Instance {
             Ok(Ok(m)) => m,
             Ok(Err(e)) => return Err((logger, e)),
             Err(p) => {
-                let text = format!("panic in fmi2Instantiate: {} (constructing the model)", panic_text(&*p));
+                let text = format!("panic in instantiation: {} (constructing the model)", panic_text(&*p));
                 return Err((logger, text));
             }
         };
         let table = model.info().variables;
+        let served = match standard {
+            Standard::Fmi2 => Vec::new(),
+            Standard::Fmi3 => match served::layout(model.info()) {
+                Ok(s) => s,
+                Err(e) => return Err((logger, e)),
+            },
+        };
         let values = Values::from_table(table);
         let computed = (0..table.len() as u32)
             .filter(|&vr| {
@@ -121,9 +138,11 @@ impl Instance {
         Ok(Instance {
             computed,
             pairs: crate::variables::states(table),
+            served,
             undo: Vec::new(),
             name: name.to_string(),
             guid: guid.to_string(),
+            standard,
             interface,
             construct,
             resources,
@@ -157,6 +176,9 @@ impl Instance {
 
     pub fn interface(&self) -> Interface {
         self.interface
+    }
+    pub fn standard(&self) -> Standard {
+        self.standard
     }
 
     // ---- logging -------------------------------------------------------------------------------
@@ -203,15 +225,25 @@ impl Instance {
     /// Refuses `call` unless the table of calls allows it in the current state. The trampoline
     /// asks this before every call; the methods below assume it was asked.
     pub fn check_state(&self, call: &Call) -> Result<(), Refused> {
+        let standard = self.standard;
+        if call.standard != standard {
+            return Err(self.refuse(
+                call.name,
+                &format!("this instance was made by {}Instantiate*", standard.prefix()),
+            ));
+        }
         if let Some(only) = call.only.filter(|i| *i != self.interface) {
             return Err(self.refuse(
                 call.name,
                 &format!(
                     "a function of {} only: this instance was instantiated as {}",
-                    only.name(),
-                    self.interface.name()
+                    only.name(standard),
+                    self.interface.name(standard)
                 ),
             ));
+        }
+        if call.allowed == 0 {
+            return Err(self.refuse(call.name, &format!("not available: {}", call.never)));
         }
         if call.allows(self.state) {
             Ok(())
@@ -219,8 +251,8 @@ impl Instance {
             Err(self.refuse(
                 call.name,
                 &format!(
-                    "illegal call sequence: not allowed in state {:?}; expected {}",
-                    self.state,
+                    "illegal call sequence: not allowed in state {}; expected {}",
+                    self.state.name(standard),
                     call.expected()
                 ),
             ))
@@ -242,12 +274,12 @@ impl Instance {
 
     // ---- the calls -----------------------------------------------------------------------------
 
-    /// FMI 2.0 section 2.1.5: with `loggingOn` and no categories every category is on; with
+    /// FMI 2.0 section 2.1.5 (FMI 3.0 alike): with `loggingOn` and no categories every category is on; with
     /// `loggingOn` and categories "only debug messages according to the categories argument shall be
     /// printed", so exactly the listed ones are on afterwards (a second call narrows as well as
     /// widens; Reference-FMUs instead switch on the listed ones and keep the rest). Without
     /// `loggingOn` the listed categories, or all when none is listed, are switched off.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+    pub fn set_debug_logging(&mut self, call: &str, on: bool, categories: &[String]) -> Status {
         if categories.is_empty() {
             self.enabled = [on; Category::ALL.len()];
             return Status::Ok;
@@ -259,7 +291,7 @@ impl Instance {
                 None => {
                     let names: Vec<_> = Category::ALL.iter().map(|k| k.name()).collect();
                     return self.refuse(
-                        machine::SET_DEBUG_LOGGING.name,
+                        call,
                         &format!("unknown log category \"{c}\"; expected one of {}", names.join(", ")),
                     );
                 }
@@ -269,15 +301,14 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
-        const CALL: &str = machine::SETUP_EXPERIMENT.name;
+    pub fn setup_experiment(&mut self, call: &str, start: f64, stop: Option<f64>) -> Status {
         if !start.is_finite() {
-            return self.refuse(CALL, &format!("startTime = {start}: expected a finite number"));
+            return self.refuse(call, &format!("startTime = {start}: expected a finite number"));
         }
         if let Some(stop) = stop {
             if stop.is_nan() || stop < start {
                 return self.refuse(
-                    CALL,
+                    call,
                     &format!("stopTime = {stop}: expected a number >= startTime {start}"),
                 );
             }
@@ -294,8 +325,8 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Status {
-        match self.initialize_transactionally(machine::EXIT_INITIALIZATION_MODE.name) {
+    pub fn exit_initialization_mode(&mut self, call: &str) -> Status {
+        match self.initialize_transactionally(call) {
             Ok(()) => {
                 self.state = match self.interface {
                     Interface::CoSimulation => State::StepComplete,
@@ -367,12 +398,11 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn reset(&mut self) -> Status {
-        const CALL: &str = machine::RESET.name;
+    pub fn reset(&mut self, call: &str) -> Status {
         let fresh = match catch_unwind(|| (self.construct)(self.resources.as_deref())) {
             Ok(Ok(m)) => m,
-            Ok(Err(e)) => return self.refuse(CALL, &e),
-            Err(p) => return self.panicked(CALL, &*p, "constructing the model; nothing was changed"),
+            Ok(Err(e)) => return self.refuse(call, &e),
+            Err(p) => return self.panicked(call, &*p, "constructing the model; nothing was changed"),
         };
         self.values = Values::from_table(fresh.info().variables);
         self.model = fresh;
@@ -416,7 +446,7 @@ impl Instance {
         }
     }
 
-    /// fmi2Get{Real,Integer,Boolean,String}: every reference is checked before anything is read.
+    /// Getting values of table variables: every reference is checked before anything is read.
     pub fn get(&mut self, call: &str, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, Refused> {
         for &vr in vrs {
             self.variable(call, vr, ty)?;
@@ -444,7 +474,7 @@ impl Instance {
         Ok(values)
     }
 
-    /// fmi2Set{Real,Integer,Boolean,String}: all values are checked first, then all are written, so
+    /// Setting values of table variables: all values are checked first, then all are written, so
     /// a refused call leaves every variable as it was.
     pub fn set(&mut self, call: &str, ty: VarType, vrs: &[u32], new: Vec<Value>) -> Status {
         for (&vr, value) in vrs.iter().zip(&new) {
@@ -461,11 +491,11 @@ impl Instance {
             if !settable {
                 let why = match var.causality {
                     Causality::Parameter if self.state == State::ContinuousTimeMode && var.settable_when_running() => {
-                        "a tunable parameter: set it in event mode (fmi2EnterEventMode first), not in continuous-time mode"
+                        "a tunable parameter: set it in event mode (enter event mode first), not in continuous-time mode"
                     }
-                    Causality::Parameter => "a fixed parameter: set it before fmi2ExitInitializationMode",
+                    Causality::Parameter => "a fixed parameter: set it before initialisation mode is left",
                     Causality::Input if self.state == State::ContinuousTimeMode => {
-                        "a discrete input: set it in event mode (fmi2EnterEventMode first), not in continuous-time mode"
+                        "a discrete input: set it in event mode (enter event mode first), not in continuous-time mode"
                     }
                     _ => "not settable (only inputs and parameters are)",
                 };
@@ -480,6 +510,14 @@ impl Instance {
         }
         self.touch();
         Status::Ok
+    }
+
+    /// A type's name in the host's standard.
+    fn type_name(&self, ty: VarType) -> &'static str {
+        match self.standard {
+            Standard::Fmi2 => ty.name(),
+            Standard::Fmi3 => fmi3_type(ty),
+        }
     }
 
     fn variable(&self, call: &str, vr: u32, ty: VarType) -> Result<&'static Variable, Refused> {
@@ -497,26 +535,25 @@ impl Instance {
                 &format!(
                     "value reference {vr} is {} of type {}, not {}",
                     v.name,
-                    v.var_type().name(),
-                    ty.name()
+                    self.type_name(v.var_type()),
+                    self.type_name(ty)
                 ),
             )),
             Some(v) => Ok(v),
         }
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        const CALL: &str = machine::DO_STEP.name;
+    pub fn do_step(&mut self, call: &str, t: f64, h: f64) -> Status {
         if !(h.is_finite() && h > 0.0) {
             return self.refuse(
-                CALL,
+                call,
                 &format!("communicationStepSize = {h}: expected a finite number > 0"),
             );
         }
         let tolerance = 1e-9 * self.time.abs().max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tolerance {
             return self.refuse(
-                CALL,
+                call,
                 &format!(
                     "currentCommunicationPoint = {t}: expected the instance's time {}",
                     self.time
@@ -526,10 +563,10 @@ impl Instance {
         if let Some(stop) = self.stop_time {
             if t + h > stop + STOP_TOLERANCE * stop.abs().max(1.0) {
                 return self.refuse(
-                    CALL,
+                    call,
                     &format!(
                         "communicationStepSize = {h}: the step from t = {t} s would end at {} s, \
-                         after the stop time {stop} s set by fmi2SetupExperiment",
+                         after the stop time {stop} s of the experiment",
                         t + h
                     ),
                 );
@@ -562,19 +599,19 @@ impl Instance {
                 self.log(
                     Status::Discard,
                     Category::Discard,
-                    &format!("{CALL}: step from t = {t} s discarded: {e}"),
+                    &format!("{call}: step from t = {t} s discarded: {e}"),
                 );
                 self.state = State::StepFailed;
                 Status::Discard
             }
-            Ok(Err(StepError::Error(e))) => self.refuse(CALL, &format!("step from t = {t} s failed: {e}")),
-            Err(p) => self.panicked(CALL, &*p, &format!("in the model's step from t = {t} s; rolled back")),
+            Ok(Err(StepError::Error(e))) => self.refuse(call, &format!("step from t = {t} s failed: {e}")),
+            Err(p) => self.panicked(call, &*p, &format!("in the model's step from t = {t} s; rolled back")),
         };
         if status != Status::Ok {
             self.values.scatter(&self.computed, &self.undo);
             if let Err(e) = self.model.restore_state(&self.values, true, &saved_state) {
                 self.state = State::Error;
-                return self.refuse(CALL, &format!("could not roll back the failed step: {e}"));
+                return self.refuse(call, &format!("could not roll back the failed step: {e}"));
             }
         }
         self.last_step = status;
@@ -632,7 +669,7 @@ impl Instance {
                 &format!(
                     "rejected FMU state: saved in state {:?}, which an instance of {} never enters",
                     decoded.state,
-                    self.interface.name()
+                    self.interface.name(self.standard)
                 ),
             );
         }
@@ -751,12 +788,21 @@ mod tests {
         let log: Messages = Arc::default();
         let sink = log.clone();
         let logger: Logger = Box::new(move |s, c, m| sink.lock().unwrap().push((s, c.into(), m.into())));
-        let mut inst = Instance::new("toy", "{toy}", Interface::CoSimulation, construct, None, true, logger)
-            .map_err(|e| e.1)
-            .unwrap();
-        assert_eq!(inst.setup_experiment(0.0, stop), Status::Ok);
+        let mut inst = Instance::new(
+            "toy",
+            "{toy}",
+            Standard::Fmi2,
+            Interface::CoSimulation,
+            construct,
+            None,
+            true,
+            logger,
+        )
+        .map_err(|e| e.1)
+        .unwrap();
+        assert_eq!(inst.setup_experiment("fmi2SetupExperiment", 0.0, stop), Status::Ok);
         assert_eq!(inst.enter_initialization_mode(), Status::Ok);
-        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        assert_eq!(inst.exit_initialization_mode("fmi2ExitInitializationMode"), Status::Ok);
         (inst, log)
     }
 
@@ -783,9 +829,18 @@ mod tests {
         let log: Messages = Arc::default();
         let sink = log.clone();
         let logger: Logger = Box::new(move |s, c, m| sink.lock().unwrap().push((s, c.into(), m.into())));
-        let mut inst = Instance::new("toy", "{toy}", Interface::CoSimulation, construct, None, true, logger)
-            .map_err(|e| e.1)
-            .unwrap();
+        let mut inst = Instance::new(
+            "toy",
+            "{toy}",
+            Standard::Fmi2,
+            Interface::CoSimulation,
+            construct,
+            None,
+            true,
+            logger,
+        )
+        .map_err(|e| e.1)
+        .unwrap();
         assert_eq!(inst.enter_initialization_mode(), Status::Ok);
         let n0 = initializations();
         // A failing initialisation (u = 7 panics) is tried once, then answered from memory.
@@ -797,7 +852,10 @@ mod tests {
             last(&log)
         );
         assert_eq!(y(&mut inst), Err(Status::Error));
-        assert_eq!(inst.exit_initialization_mode(), Status::Error);
+        assert_eq!(
+            inst.exit_initialization_mode("fmi2ExitInitializationMode"),
+            Status::Error
+        );
         assert_eq!(initializations(), n0 + 1);
         let text = last(&log);
         assert!(text.starts_with("panic in fmi2GetReal: seven"), "{text}");
@@ -808,7 +866,7 @@ mod tests {
         // A changed input tries again; a success is not repeated by fmi2ExitInitializationMode.
         set_u(&mut inst, 3.0);
         assert_eq!(y(&mut inst), Ok(9.0));
-        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        assert_eq!(inst.exit_initialization_mode("fmi2ExitInitializationMode"), Status::Ok);
         assert_eq!(initializations(), n0 + 2);
         assert_eq!(y(&mut inst), Ok(9.0));
     }
@@ -816,11 +874,11 @@ mod tests {
     #[test]
     fn a_panic_in_the_model_is_logged_with_its_message_and_rolled_back() {
         let (mut inst, log) = toy(None);
-        assert_eq!(inst.do_step(0.0, 0.5), Status::Ok);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.0, 0.5), Status::Ok);
         let before = inst.snapshot();
         set_u(&mut inst, 13.0);
         let after_set = inst.snapshot();
-        assert_eq!(inst.do_step(0.5, 0.5), Status::Error);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.5, 0.5), Status::Error);
         let text = last(&log);
         assert!(
             text.starts_with("panic in fmi2DoStep: unlucky input 13 at t = 0.5"),
@@ -843,7 +901,7 @@ mod tests {
         );
         set_u(&mut inst, 2.0);
         assert_eq!(y(&mut inst), Ok(4.0));
-        assert_eq!(inst.do_step(0.5, 0.5), Status::Ok);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.5, 0.5), Status::Ok);
     }
 
     #[test]
@@ -859,7 +917,7 @@ mod tests {
     #[test]
     fn non_finite_outputs_are_refused_and_steps_discarded() {
         let (mut inst, log) = toy(None);
-        assert_eq!(inst.do_step(0.0, 0.1), Status::Ok);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.0, 0.1), Status::Ok);
         set_u(&mut inst, 1e300); // y = 1e600 = inf
         assert_eq!(y(&mut inst), Err(Status::Error));
         let text = last(&log);
@@ -869,7 +927,7 @@ mod tests {
         );
         assert_eq!(inst.state(), State::StepComplete);
         let start = inst.snapshot();
-        assert_eq!(inst.do_step(0.1, 0.1), Status::Discard);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.1, 0.1), Status::Discard);
         let (status, category, text) = log.lock().unwrap().last().cloned().unwrap();
         assert_eq!((status, category.as_str()), (Status::Discard, "logStatusDiscard"));
         assert!(
@@ -884,13 +942,16 @@ mod tests {
         assert_eq!(undone, state::decode(&start, "{toy}", VARIABLES).unwrap());
         // NaN too: u = NaN cannot be set, but an initialisation that makes one is refused.
         let (mut fresh, _) = toy(None);
-        assert_eq!(fresh.reset(), Status::Ok);
+        assert_eq!(fresh.reset("fmi2Reset"), Status::Ok);
         assert_eq!(fresh.enter_initialization_mode(), Status::Ok);
         set_u(&mut fresh, -1e200);
-        assert_eq!(fresh.exit_initialization_mode(), Status::Error);
+        assert_eq!(
+            fresh.exit_initialization_mode("fmi2ExitInitializationMode"),
+            Status::Error
+        );
         assert_eq!(fresh.state(), State::InitializationMode);
         set_u(&mut fresh, 3.0);
-        assert_eq!(fresh.exit_initialization_mode(), Status::Ok);
+        assert_eq!(fresh.exit_initialization_mode("fmi2ExitInitializationMode"), Status::Ok);
         assert_eq!(y(&mut fresh), Ok(9.0));
     }
 
@@ -899,19 +960,19 @@ mod tests {
         let (mut inst, log) = toy(Some(1.0));
         let mut t = 0.0;
         for _ in 0..10 {
-            assert_eq!(inst.do_step(t, 0.1), Status::Ok, "{}", last(&log));
+            assert_eq!(inst.do_step("fmi2DoStep", t, 0.1), Status::Ok, "{}", last(&log));
             t += 0.1; // 0.9999999999999999 after ten
         }
-        assert_eq!(inst.do_step(t, 1e-8), Status::Error);
+        assert_eq!(inst.do_step("fmi2DoStep", t, 1e-8), Status::Error);
         assert!(last(&log).contains("after the stop time 1 s"), "{}", last(&log));
         assert_eq!(inst.time(), t);
         // Within 1e-9 relative: accepted (a host's summed steps).
         let (mut inst, _) = toy(Some(1000.0));
-        assert_eq!(inst.do_step(0.0, 1000.0 + 5e-7), Status::Ok);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.0, 1000.0 + 5e-7), Status::Ok);
         let (mut inst, _) = toy(Some(1000.0));
-        assert_eq!(inst.do_step(0.0, 1000.0 + 2e-6), Status::Error);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.0, 1000.0 + 2e-6), Status::Error);
         // An undefined stop time does not limit.
         let (mut inst, _) = toy(None);
-        assert_eq!(inst.do_step(0.0, 1e9), Status::Ok);
+        assert_eq!(inst.do_step("fmi2DoStep", 0.0, 1e9), Status::Ok);
     }
 }
