@@ -480,3 +480,40 @@ fn misuse_is_refused_in_fmi3_words_and_changes_nothing() {
     }
     assert_eq!(i.step(0.0, 0.5), OK, "{}", i.last());
 }
+
+#[test]
+fn a_discarded_step_answers_its_start_as_the_last_successful_time() {
+    // yacht_pid accepts z_e = 1e300 (an input without a range); its forces would be infinite.
+    let i = Inst::new("yacht_pid", false);
+    let category = CString::new("logStatusDiscard").unwrap();
+    assert_eq!(fmi3SetDebugLogging(i.c, true, 1, [category.as_ptr()].as_ptr()), OK);
+    i.init(None);
+    let mut t = 0.0;
+    for _ in 0..10 {
+        assert_eq!(i.step(t, 0.01), OK);
+        t += 0.01;
+    }
+    let mut saved: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(fmi3GetFMUState(i.c, &mut saved), OK);
+    let z = i.vr("z_e");
+    let huge = [1e300];
+    assert_eq!(fmi3SetFloat64(i.c, &z, 1, huge.as_ptr(), 1), OK);
+    let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+    // (infinite through the derivative term at this step: 1e302 m/s)
+    let status = fmi3DoStep(i.c, t, 0.01, false, &mut event, &mut terminate, &mut early, &mut last);
+    assert_eq!(status, DISCARD, "{}", i.last());
+    assert_eq!((event, terminate, early), (false, false, false));
+    assert!(
+        (last - t).abs() < 1e-12,
+        "lastSuccessfulTime {last}: the step's start {t}"
+    );
+    assert!(i.last().contains("fmi3DoStep: step from t = 0.09"), "{}", i.last());
+    let before = i.fingerprint();
+    let expected = "not allowed in state StepDiscarded; expected StepMode";
+    i.refused(i.step(t, 0.01), expected, &before);
+    // Back to the saved state, the run goes on.
+    assert_eq!(fmi3SetFMUState(i.c, saved), OK);
+    assert_eq!(fmi3FreeFMUState(i.c, &mut saved), OK);
+    assert!(saved.is_null());
+    assert_eq!(i.step(t, 0.01), OK, "{}", i.last());
+}
