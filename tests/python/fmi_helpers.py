@@ -148,6 +148,14 @@ class Recorder:
             self.records.append((int(status), cat, text))
             self.instance_names.append(name)
 
+    def log_message(self, env, status, category, message) -> None:
+        """The FMI 3.0 logger (fmi3LogMessageCallback): plain text, no printf format, no name."""
+        text = (message or b"").decode("utf-8", "replace")
+        cat = (category or b"").decode("utf-8", "replace")
+        with self._lock:
+            self.records.append((int(status), cat, text))
+            self.instance_names.append("")
+
     def clear(self) -> None:
         with self._lock:
             self.records.clear()

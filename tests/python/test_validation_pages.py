@@ -29,14 +29,17 @@ PAGES = {"examples/catamaran_paper.py": "catamaran", "examples/catamaran_optimal
          "examples/cplane_paper.py": "cplane", "examples/flying_yacht_paper.py": "flying_yacht"}
 
 
-def run(script, *args):
+def run(script, *args, standard="2"):
     return subprocess.run([sys.executable, str(REPO / script), *args], cwd=REPO, capture_output=True, text=True,
-                          timeout=900)
+                          timeout=900, env={**os.environ, "MARINE_FMI": standard})
 
 
+@pytest.mark.parametrize("standard", ["2", "3"], ids=["fmi2", "fmi3"])
 @pytest.mark.parametrize("script", list(CHECKED))
-def test_the_committed_page_equals_a_rerun_of_its_script(script):
-    r = run(script, "--check", "--only", CHECKED[script])
+def test_the_committed_page_equals_a_rerun_of_its_script(script, standard):
+    """The paper's scenarios, through either standard's archives (sim.Slave reads MARINE_FMI): the
+    page written through FMI 2.0 is what FMI 3.0 prints too."""
+    r = run(script, "--check", "--only", CHECKED[script], standard=standard)
     assert r.returncode == 0, r.stderr[-4000:]
 
 
