@@ -4,10 +4,10 @@
 
 use crate::markdown;
 use crate::units::display_unit_factor;
-use crate::Platform;
+use crate::{Platform, Standard};
 use marine_fmus::fmi2::Category;
 use marine_fmus::model::ModelInfo;
-use marine_fmus::registry::guid_of;
+use marine_fmus::registry::{guid_of, token_of};
 use marine_fmus::variables::{Causality, Start, Variable};
 
 fn esc(s: &str) -> String {
@@ -275,13 +275,46 @@ print(result[\"time\"][-1], result[\"{output}\"][-1])\n</code></pre>\n\
     )
 }
 
-/// The documentation of an archive with binaries for every platform.
+/// The documentation of an FMI 2.0 archive with binaries for every platform.
 pub fn index_html(info: &ModelInfo) -> String {
-    index_html_for(info, &Platform::ALL)
+    index_html_for(info, Standard::Fmi2, &Platform::ALL)
 }
 
-/// The documentation of an archive with binaries for `platforms`.
-pub fn index_html_for(info: &ModelInfo, platforms: &[Platform]) -> String {
+/// The standard, the interfaces and the identity of the archive, for the page's first paragraph.
+fn standard_line(info: &ModelInfo, standard: Standard) -> String {
+    match standard {
+        Standard::Fmi2 => format!("FMI 2.0 co-simulation, GUID <code>{}</code>", guid_of(info)),
+        Standard::Fmi3 => format!(
+            "FMI 3.0 co-simulation and model exchange, instantiation token <code>{}</code>",
+            token_of(info)
+        ),
+    }
+}
+
+/// FMI 3.0's arrays: which table variables (listed by name in the tables below) each one serves.
+fn array_list(info: &ModelInfo, standard: Standard) -> String {
+    if standard != Standard::Fmi3 || info.arrays.is_empty() {
+        return String::new();
+    }
+    let mut h = String::from(
+        "<h2>Arrays</h2>\n<p>FMI 3.0 serves these variables of the tables below as one array variable each \
+         (a <code>Dimension</code>, the elements in this order); FMI 2.0 serves them as scalars.</p>\n<ul>\n",
+    );
+    for a in info.arrays {
+        let elements: Vec<String> = a.elements.iter().map(|e| format!("<code>{}</code>", esc(e))).collect();
+        h += &format!(
+            "<li><code>{}</code> [{}]: {}; elements {}</li>\n",
+            esc(a.name),
+            a.elements.len(),
+            esc(a.description),
+            elements.join(", ")
+        );
+    }
+    h + "</ul>\n"
+}
+
+/// The documentation of an archive of `standard` with binaries for `platforms`.
+pub fn index_html_for(info: &ModelInfo, standard: Standard, platforms: &[Platform]) -> String {
     let all: Vec<(usize, &Variable)> = info.variables.iter().enumerate().collect();
     let pick =
         |c: Causality| -> Vec<(usize, &Variable)> { all.iter().filter(|(_, v)| v.causality == c).cloned().collect() };
@@ -295,7 +328,7 @@ pub fn index_html_for(info: &ModelInfo, platforms: &[Platform]) -> String {
 <p>{desc}</p>
 <p><b>Implements:</b> {reference}</p>
 {papers}{validation}
-<p>FMI 2.0 co-simulation, GUID <code>{guid}</code>, version {version}. Units are SI inside; the
+<p>{standard}, version {version}. Units are SI inside; the
 display units (deg, kn) are what tools show. Start values and ranges below are in SI, rounded to
 {si_digits} significant digits, with the display unit's value beside them rounded to {display_digits}
 (the exact values are in modelDescription.xml). Default experiment: {start} s to {stop} s in steps of {step} s.
@@ -316,7 +349,7 @@ Internal steps, where the model has any, are independent of the communication st
         },
         first_run = first_run(info),
         papers = paper_names(info),
-        guid = guid_of(info),
+        standard = standard_line(info, standard),
         version = esc(info.version),
         start = e.start,
         stop = e.stop,
@@ -330,6 +363,7 @@ Internal steps, where the model has any, are independent of the communication st
     h += &table("Outputs", &pick(Causality::Output), false);
     h += &table("Parameters", &pick(Causality::Parameter), true);
     h += &table("Calculated parameters", &pick(Causality::CalculatedParameter), false);
+    h += &array_list(info, standard);
     if !info.resources.is_empty() {
         h += "<h2>Resources</h2>\n<ul>\n";
         for r in info.resources {
@@ -341,13 +375,18 @@ Internal steps, where the model has any, are independent of the communication st
         }
         h += "</ul>\n";
     }
-    h += "<h2>Behaviour as an FMU</h2>\n<ul>\n\
+    let behaviour = "<h2>Behaviour as an FMU</h2>\n<ul>\n\
 <li>Calls in the wrong state, unknown or wrong-typed value references, NaN or infinite values, values outside a variable's declared range, a non-positive step size or a communication point other than the instance's time are refused with fmi2Error and a message naming the call, the variable and what was expected; the instance is left unchanged and can go on.</li>\n\
 <li>Fixed parameters can be set until fmi2ExitInitializationMode; tunable parameters and inputs at any time.</li>\n\
 <li>FMU state can be saved, restored and serialized (a versioned, checksummed format; a state of another model or corrupt bytes are refused); a restored state continues bit-identically.</li>\n\
 <li>Any number of instances, on any threads; no global state.</li>\n</ul>\n<h2>Log categories</h2>\n<ul>\n";
+    h += &standard.names_in(behaviour);
     for c in Category::ALL {
-        h += &format!("<li><code>{}</code>: {}</li>\n", c.name(), esc(c.description()));
+        h += &format!(
+            "<li><code>{}</code>: {}</li>\n",
+            c.name(),
+            esc(&standard.names_in(c.description()))
+        );
     }
     h + "</ul>\n</body></html>\n"
 }
@@ -397,7 +436,26 @@ mod tests {
         let ocean = by_identifier("ocean").unwrap().info;
         let both = index_html(ocean);
         assert!(both.contains("binaries/linux64/ocean.so") && both.contains("binaries/win64/ocean.dll"));
-        let linux = index_html_for(ocean, &[Platform::Linux64]);
+        let linux = index_html_for(ocean, Standard::Fmi2, &[Platform::Linux64]);
         assert!(linux.contains("binaries/linux64/ocean.so") && !linux.contains("win64"));
+        let fmi3 = index_html_for(ocean, Standard::Fmi3, &Platform::ALL3);
+        assert!([
+            "x86_64-linux/ocean.so",
+            "x86_64-windows/ocean.dll",
+            "aarch64-linux/ocean.so"
+        ]
+        .iter()
+        .all(|p| fmi3.contains(&format!("binaries/{p}"))));
+        assert!(!fmi3.contains("binaries/linux64") && !fmi3.contains("fmi2") && fmi3.contains("fmi3Error"));
+        assert!(fmi3.contains(&token_of(ocean)) && !fmi3.contains(&guid_of(ocean)));
+    }
+
+    #[test]
+    fn the_fmi3_page_lists_the_arrays_and_the_fmi2_page_does_not() {
+        let cplane = by_identifier("cplane").unwrap().info;
+        let a = &cplane.arrays[0];
+        let fmi3 = index_html_for(cplane, Standard::Fmi3, &Platform::ALL3);
+        assert!(fmi3.contains(&format!("<li><code>{}</code> [{}]", a.name, a.elements.len())));
+        assert!(!index_html(cplane).contains("<h2>Arrays</h2>"));
     }
 }

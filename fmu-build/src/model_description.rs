@@ -1,11 +1,13 @@
-//! modelDescription.xml from a model's variable table (FMI 2.0, co-simulation).
+//! modelDescription.xml from a model's variable table (FMI 2.0, co-simulation and model exchange),
+//! and the pieces the FMI 3.0 writer ([`crate::model_description3`]) shares with it: units, log
+//! categories, default experiment, the platform list, the attributes common to both standards.
 
 use crate::units::{unit_definition, UnitDef};
-use crate::Platform;
+use crate::{Platform, Standard};
 use marine_fmus::fmi2::Category;
 use marine_fmus::model::ModelInfo;
 use marine_fmus::registry::guid_of;
-use marine_fmus::variables::{states, Causality, Start, Variability, Variable};
+use marine_fmus::variables::{states, Causality, Start, VarType, Variability, Variable};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
@@ -56,11 +58,11 @@ pub fn num(x: f64) -> String {
     format!("{x}")
 }
 
-fn attr(k: &'static str, v: impl Into<String>) -> (&'static str, String) {
+pub(crate) fn attr(k: &'static str, v: impl Into<String>) -> (&'static str, String) {
     (k, v.into())
 }
 
-fn causality(c: Causality) -> &'static str {
+pub(crate) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -70,7 +72,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(crate) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -108,14 +110,11 @@ pub fn model_description_for(info: &ModelInfo, platforms: &[Platform]) -> String
             attr("fmiVersion", "2.0"),
             attr("modelName", info.name),
             attr("guid", guid_of(info)),
-            attr("description", info.description),
-            attr("author", "marine_fmus"),
-            attr("version", info.version),
-            attr("license", "MIT"),
-            attr("generationTool", concat!("fmu-build ", env!("CARGO_PKG_VERSION"))),
-            attr("variableNamingConvention", "flat"),
-            attr("numberOfEventIndicators", info.event_indicators.len().to_string()),
-        ],
+        ]
+        .into_iter()
+        .chain(model_attributes(info))
+        .chain([attr("numberOfEventIndicators", info.event_indicators.len().to_string())])
+        .collect::<Vec<_>>(),
     );
     // Both interfaces from one binary: the same calls, checks and FMU state behind each.
     x.empty(
@@ -147,51 +146,13 @@ pub fn model_description_for(info: &ModelInfo, platforms: &[Platform]) -> String
             attr("providesDirectionalDerivative", "true"),
         ],
     );
-    x.open("UnitDefinitions", &[]);
-    for u in units_used(vars) {
-        x.open("Unit", &[attr("name", u.name)]);
-        let mut base: Vec<_> = u.base.iter().map(|(k, e)| (*k, e.to_string())).collect();
-        if u.factor != 1.0 {
-            base.push(("factor", num(u.factor)));
-        }
-        x.empty("BaseUnit", &base);
-        for d in u.display {
-            x.empty(
-                "DisplayUnit",
-                &[attr("name", d.name), attr("factor", num(d.factor)), attr("offset", "0")],
-            );
-        }
-        x.close("Unit");
-    }
-    x.close("UnitDefinitions");
-    x.open("LogCategories", &[]);
-    for c in Category::ALL {
-        x.empty(
-            "Category",
-            &[attr("name", c.name()), attr("description", c.description())],
-        );
-    }
-    x.close("LogCategories");
-    let e = info.default_experiment;
-    x.empty(
-        "DefaultExperiment",
-        &[
-            attr("startTime", num(e.start)),
-            attr("stopTime", num(e.stop)),
-            attr("stepSize", num(e.step)),
-        ],
-    );
+    unit_definitions(&mut x, &units_used(vars));
+    log_categories(&mut x, Standard::Fmi2);
+    default_experiment(&mut x, info);
     // The schema allows one element inside a Tool (xs:any, maxOccurs 1): one Platforms list.
     x.open("VendorAnnotations", &[]);
     x.open("Tool", &[attr("name", "marine_fmus")]);
-    x.open("Platforms", &[]);
-    for p in platforms {
-        x.empty(
-            "Platform",
-            &[attr("name", p.folder()), attr("binary", p.binary_path(info.identifier))],
-        );
-    }
-    x.close("Platforms");
+    platform_list(&mut x, info, platforms);
     x.close("Tool");
     x.close("VendorAnnotations");
     x.open("ModelVariables", &[]);
@@ -253,10 +214,17 @@ pub fn model_description_for(info: &ModelInfo, platforms: &[Platform]) -> String
 }
 
 fn scalar_attributes(vr: usize, v: &Variable) -> Vec<(&'static str, String)> {
+    variable_attributes(v.name, vr as u32, v.description, v)
+}
+
+/// name, valueReference, description, causality, variability, initial: the attributes both
+/// standards give a variable (FMI 2.0 on its ScalarVariable, FMI 3.0 on the typed element), with
+/// the causality, variability and initial of `v`.
+pub(crate) fn variable_attributes(name: &str, vr: u32, description: &str, v: &Variable) -> Vec<(&'static str, String)> {
     let mut a = vec![
-        attr("name", v.name),
+        attr("name", name),
         attr("valueReference", vr.to_string()),
-        attr("description", v.description),
+        attr("description", description),
         attr("causality", causality(v.causality)),
         attr("variability", variability(v.variability)),
     ];
@@ -267,51 +235,126 @@ fn scalar_attributes(vr: usize, v: &Variable) -> Vec<(&'static str, String)> {
 }
 
 fn type_attributes(v: &Variable) -> (&'static str, Vec<(&'static str, String)>) {
+    let mut a = value_attributes(v);
+    if let Some(s) = start_text(v) {
+        a.push(attr("start", s));
+    }
+    if let Some(state) = v.derivative_of {
+        a.push(attr("derivative", (state + 1).to_string()));
+    }
+    (v.var_type().name(), a)
+}
+
+/// unit, displayUnit, min and max (as the type writes them), where `v` has them: the attributes of
+/// a value that both standards write before its start.
+pub(crate) fn value_attributes(v: &Variable) -> Vec<(&'static str, String)> {
     let mut a = Vec::new();
-    let bounds = |a: &mut Vec<(&'static str, String)>, integer: bool| {
-        let fmt = |x: f64| if integer { (x as i64).to_string() } else { num(x) };
+    if v.var_type() == VarType::Real {
+        if !v.unit.is_empty() {
+            a.push(attr("unit", v.unit));
+        }
+        if !v.display_unit.is_empty() {
+            a.push(attr("displayUnit", v.display_unit));
+        }
+    }
+    if matches!(v.var_type(), VarType::Real | VarType::Integer) {
+        let fmt = |x: f64| {
+            if v.var_type() == VarType::Integer {
+                (x as i64).to_string()
+            } else {
+                num(x)
+            }
+        };
         if let Some(m) = v.min {
             a.push(attr("min", fmt(m)));
         }
         if let Some(m) = v.max {
             a.push(attr("max", fmt(m)));
         }
-    };
-    match v.start {
-        Start::Real(s) => {
-            if !v.unit.is_empty() {
-                a.push(attr("unit", v.unit));
-            }
-            if !v.display_unit.is_empty() {
-                a.push(attr("displayUnit", v.display_unit));
-            }
-            bounds(&mut a, false);
-            if let Some(s) = s {
-                a.push(attr("start", num(s)));
-            }
-            if let Some(state) = v.derivative_of {
-                a.push(attr("derivative", (state + 1).to_string()));
-            }
-            ("Real", a)
-        }
-        Start::Integer(s) => {
-            bounds(&mut a, true);
-            if let Some(s) = s {
-                a.push(attr("start", s.to_string()));
-            }
-            ("Integer", a)
-        }
-        Start::Boolean(s) => {
-            if let Some(s) = s {
-                a.push(attr("start", s.to_string()));
-            }
-            ("Boolean", a)
-        }
-        Start::String(s) => {
-            if let Some(s) = s {
-                a.push(attr("start", s));
-            }
-            ("String", a)
-        }
     }
+    a
+}
+
+/// The start value of `v` as XML writes it, where it has one.
+pub(crate) fn start_text(v: &Variable) -> Option<String> {
+    match v.start {
+        Start::Real(s) => s.map(num),
+        Start::Integer(s) => s.map(|s| s.to_string()),
+        Start::Boolean(s) => s.map(|s| s.to_string()),
+        Start::String(s) => s.map(str::to_string),
+    }
+}
+
+/// The attributes of the root element that both standards share, after their version and identity.
+pub(crate) fn model_attributes(info: &ModelInfo) -> Vec<(&'static str, String)> {
+    vec![
+        attr("description", info.description),
+        attr("author", "marine_fmus"),
+        attr("version", info.version),
+        attr("license", "MIT"),
+        attr("generationTool", concat!("fmu-build ", env!("CARGO_PKG_VERSION"))),
+        attr("variableNamingConvention", "flat"),
+    ]
+}
+
+/// `<UnitDefinitions>`: `units` with their display units (the same in both standards).
+pub(crate) fn unit_definitions(x: &mut Xml, units: &[UnitDef]) {
+    x.open("UnitDefinitions", &[]);
+    for u in units {
+        x.open("Unit", &[attr("name", u.name)]);
+        let mut base: Vec<_> = u.base.iter().map(|(k, e)| (*k, e.to_string())).collect();
+        if u.factor != 1.0 {
+            base.push(("factor", num(u.factor)));
+        }
+        x.empty("BaseUnit", &base);
+        for d in u.display {
+            x.empty(
+                "DisplayUnit",
+                &[attr("name", d.name), attr("factor", num(d.factor)), attr("offset", "0")],
+            );
+        }
+        x.close("Unit");
+    }
+    x.close("UnitDefinitions");
+}
+
+/// `<LogCategories>`: the categories the FMI layer logs to, described with `standard`'s names.
+pub(crate) fn log_categories(x: &mut Xml, standard: Standard) {
+    x.open("LogCategories", &[]);
+    for c in Category::ALL {
+        x.empty(
+            "Category",
+            &[
+                attr("name", c.name()),
+                attr("description", standard.names_in(c.description())),
+            ],
+        );
+    }
+    x.close("LogCategories");
+}
+
+/// `<DefaultExperiment>`.
+pub(crate) fn default_experiment(x: &mut Xml, info: &ModelInfo) {
+    let e = info.default_experiment;
+    x.empty(
+        "DefaultExperiment",
+        &[
+            attr("startTime", num(e.start)),
+            attr("stopTime", num(e.stop)),
+            attr("stepSize", num(e.step)),
+        ],
+    );
+}
+
+/// `<Platforms>`: the folders and binaries of the archive (inside a vendor annotation: neither
+/// standard has an element for them, and neither identity depends on them).
+pub(crate) fn platform_list(x: &mut Xml, info: &ModelInfo, platforms: &[Platform]) {
+    x.open("Platforms", &[]);
+    for p in platforms {
+        x.empty(
+            "Platform",
+            &[attr("name", p.folder()), attr("binary", p.binary_path(info.identifier))],
+        );
+    }
+    x.close("Platforms");
 }

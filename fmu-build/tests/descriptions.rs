@@ -1,7 +1,7 @@
 //! The committed interface cannot drift from the variable tables, the GUID follows the interface,
 //! and the archives are reproducible.
 
-use fmu_build::{archive, archive_files, model_description::model_description, osp, units};
+use fmu_build::{archive, archive_files, model_description::model_description, osp, units, Standard};
 use marine_fmus::model::ModelInfo;
 use marine_fmus::registry::{guid_of, MODELS};
 use marine_fmus::variables::Causality;
@@ -14,12 +14,19 @@ fn committed_model_descriptions_match_the_tables() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
     for e in MODELS {
         let id = e.info.identifier;
-        let committed = std::fs::read_to_string(root.join(format!("modelDescription/{id}.xml")))
-            .unwrap_or_else(|err| panic!("modelDescription/{id}.xml: {err}"));
-        assert!(
-            committed == model_description(e.info),
-            "modelDescription/{id}.xml is stale: run `cargo run --release -p fmu-build -- --update` and commit it"
-        );
+        for standard in Standard::ALL {
+            let path = Path::new("modelDescription")
+                .join(standard.folder())
+                .join(format!("{id}.xml"));
+            let committed =
+                std::fs::read_to_string(root.join(&path)).unwrap_or_else(|err| panic!("{}: {err}", path.display()));
+            assert!(
+                committed == standard.model_description(e.info),
+                "{} is stale: run `cargo run --release -p fmu-build -- --update` and commit it",
+                path.display()
+            );
+        }
+        assert_eq!(Standard::Fmi2.model_description(e.info), model_description(e.info));
     }
 }
 
@@ -106,6 +113,7 @@ fn copy_with(base: &'static ModelInfo, variables: &'static [marine_fmus::variabl
         osp_groups: base.osp_groups,
         direct_feedthrough: base.direct_feedthrough,
         event_indicators: base.event_indicators,
+        arrays: base.arrays,
     }
 }
 
@@ -131,11 +139,13 @@ fn the_guid_changes_with_the_interface_and_only_with_it() {
 #[test]
 fn archives_are_byte_identical_from_the_same_sources() {
     for e in MODELS {
-        let files = archive_files(e.info);
-        assert_eq!(
-            archive::zip_bytes(&files).unwrap(),
-            archive::zip_bytes(&archive_files(e.info)).unwrap()
-        );
+        for standard in Standard::ALL {
+            let files = archive_files(e.info, standard);
+            assert_eq!(
+                archive::zip_bytes(&files).unwrap(),
+                archive::zip_bytes(&archive_files(e.info, standard)).unwrap()
+            );
+        }
     }
 }
 

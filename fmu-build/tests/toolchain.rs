@@ -1,5 +1,6 @@
-//! Where the Windows cross toolchain is missing, the build says what is missing and how to get it,
-//! and writes no archive (it never ships an archive without its win64 binary).
+//! Where a cross toolchain (Windows, aarch64 Linux) is missing, the build says what is missing and
+//! how to get it, and writes no archive (it never ships an archive without its win64, x86_64-windows
+//! or aarch64-linux binary).
 
 use std::path::Path;
 use std::process::Command;
@@ -53,6 +54,17 @@ fn a_missing_cross_toolchain_stops_the_build_before_anything_is_written() {
     let (ok, err) = build_with(&[("RUSTC", "false")]);
     assert!(!ok, "{err}");
     assert!(err.contains("rustup target add x86_64-pc-windows-gnu"), "{err}");
+    assert!(err.contains("rustup target add aarch64-unknown-linux-gnu"), "{err}");
+
+    // The aarch64 linker of the FMI 3.0 archives.
+    let (ok, err) = build_with(&[("FMU_BUILD_AARCH64_LINKER", "no-such-aarch64-gcc")]);
+    assert!(!ok, "{err}");
+    assert!(err.contains("cannot build binaries/aarch64-linux (FMI 3.0)"), "{err}");
+    assert!(
+        err.contains("`no-such-aarch64-gcc`") && err.contains("gcc-aarch64-linux-gnu libc6-dev-arm64-cross"),
+        "{err}"
+    );
+    assert!(err.contains("No archive was written"), "{err}");
 
     assert_eq!(archive_times(&dist), before, "the failed builds touched dist/");
 }

@@ -1,0 +1,223 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="catamaran" instantiationToken="{f2bc2faa-be52-d00f-085c-1f4d827a3d7c}" description="KUDU II racing tunnel catamaran, acceleration phase (Azizi Yengejeh et al. 2016): Savitsky sponsons, tunnel in extreme ground effect, propeller-engine matching, surge with quasi-static heave and pitch" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="catamaran" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
+  <CoSimulation modelIdentifier="catamaran" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="kn" factor="1.9438444924406046" offset="0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1/min">
+      <BaseUnit s="-1" factor="0.016666666666666666"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m2/s">
+      <BaseUnit m="2" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
+    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
+    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
+    <Category name="logCalls" description="every fmi3 function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="30" stepSize="0.05"/>
+  <ModelVariables>
+    <Float64 name="drive_angle" valueReference="0" description="drive (thrust line) angle to the keel, the paper&apos;s control phi_p, -10..+5 deg: positive when the propeller moves down (trimmed in: bow-down moment); negative (trimmed out: propeller up, bow-up moment) is the normal setting at speed, and the default is the Ward trials&apos; -9.5 deg" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-0.17453292519943295" max="0.08726646259971647" start="-0.16580627893946132"/>
+    <Float64 name="throttle" valueReference="1" description="fraction of the engines&apos; full-throttle power curve (1 = the paper&apos;s full throttle; 0 = declutched power, freewheeling propellers)" causality="input" variability="continuous" unit="1" min="0" max="1" start="1"/>
+    <Float64 name="current_x" valueReference="2" description="water velocity along the course (positive: with the boat); the hull and propellers see speed - current_x" causality="input" variability="continuous" unit="m/s" min="-10" max="10" start="0"/>
+    <Float64 name="wind_x" valueReference="3" description="air velocity along the course (positive: a following wind); the tunnel and upper structure see speed - wind_x" causality="input" variability="continuous" unit="m/s" min="-30" max="30" start="0"/>
+    <Float64 name="speed" valueReference="4" description="speed over ground u (eq. 17); a continuous state, and the derivative of distance" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="kn" derivative="8"/>
+    <Float64 name="acceleration" valueReference="5" description="du/dt: over the last internal step of eq. (20) in co-simulation (backward Euler: the force balance at the step&apos;s end), the force balance at the present speed and quasi-static attitude in model exchange" causality="output" variability="continuous" initial="calculated" unit="m/s2" derivative="4"/>
+    <Float64 name="heave" valueReference="6" description="height of the CG above the calm water x3 (eq. 18; the paper&apos;s z-up frame): an absolute height, not a displacement from rest, positive when the CG is above the water (the CG is 0.85 m above the keel)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="trim" valueReference="7" description="trim angle x5 of the keel to the calm water, bow up positive (eq. 19; the paper&apos;s z-up frame)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="distance" valueReference="8" description="distance run since the start" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="resistance_total" valueReference="9" description="total resistance: hydrodynamic + aerodynamic, earth x, aft positive (thrust - (m + a11) du/dt)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="resistance_hydro" valueReference="10" description="water resistance: sponsons (eq. 10), wetted wing (eq. 15) and immersed drives" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="resistance_aero" valueReference="11" description="air resistance: tunnel (eqs. 12-14) and upper structure" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="thrust" valueReference="12" description="horizontal component of the propellers&apos; thrust, all drives (eq. 16)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="thrust_vertical" valueReference="13" description="vertical component of the propellers&apos; thrust, all drives (up positive)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="lift_aero" valueReference="14" description="aerodynamic lift F3A, earth vertical, up positive: tunnel (eqs. 12-13) and the upper structure&apos;s deck (eq. 14)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="lift_hydro" valueReference="15" description="hydrodynamic lift F3H: sponsons (eq. 4), wetted wing (eq. 15), drives" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="aero_lift_fraction" valueReference="16" description="lift_aero / weight (paper Fig. 7e)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="moment_aero" valueReference="17" description="aerodynamic pitch moment about the CG, bow up positive" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="keel_wetted_length" valueReference="18" description="sponson keel wetted length L_K (eq. 7), 0 when clear" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="chine_wetted_length" valueReference="19" description="sponson chine wetted length L_C (eq. 8), 0 with dry chines" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="wetted_beam" valueReference="20" description="wetted beam of one equivalent planing surface (shrinks with dry chines)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="wing_wetted_length" valueReference="21" description="wetted length of the wing (tunnel ceiling) along its chord, eq. (15); 0 when the trailing edge is clear" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="trailing_edge_height" valueReference="22" description="height of the wing&apos;s trailing edge above calm water (Fig. 7b)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="wing_wetted" valueReference="23" description="the wing&apos;s trailing edge is under water: the tunnel is blocked, stagnation pressure under the dry ceiling" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="dry_chine" valueReference="24" description="the chines are dry (the spray root meets the keel before the chine): the wetted beam shrinks" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="trim_limit" valueReference="25" description="the stability border&apos;s largest stable trim at the current water speed (stability_border: Savitsky&apos;s porpoising limit, or the table trim_limit_*); reported only: it does not act on the motion (the quasi-static pitch cannot porpoise), and each crossing of it by the trim is logged (a warning beyond, an info back within)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="engine_rpm" valueReference="26" description="engine speed (each set), from the torque balance" causality="output" variability="continuous" initial="calculated" unit="1/min"/>
+    <Float64 name="engine_power" valueReference="27" description="engine brake power (each set)" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="advance_ratio" valueReference="28" description="propeller advance ratio J = V_A / (n D)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="propeller_thrust" valueReference="29" description="thrust of one propeller along its shaft" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="internal_steps" valueReference="30" description="internal time steps taken so far (eq. 20)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="newton_iterations" valueReference="31" description="Newton iterations so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="equilibrium_residual" valueReference="32" description="largest scaled residual of eqs. (18)-(20) at the last step (converged below newton_tolerance)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="mass" valueReference="33" description="craft mass m" causality="parameter" variability="fixed" unit="kg" min="100" start="5361.6"/>
+    <Float64 name="lcg" valueReference="34" description="CG forward of the transom, along the keel" causality="parameter" variability="fixed" unit="m" min="0.1" max="10" start="2.29"/>
+    <Float64 name="vcg" valueReference="35" description="CG above the keel line" causality="parameter" variability="fixed" unit="m" min="0" max="5" start="0.85"/>
+    <Float64 name="beam" valueReference="36" description="sum of the demihulls&apos; (sponsons&apos;) planing beams b" causality="parameter" variability="fixed" unit="m" min="0.1" max="10" start="1.92"/>
+    <Float64 name="length_overall" valueReference="37" description="overall length: a keel wetted length beyond it means the bow is in the water, outside the model (warned)" causality="parameter" variability="fixed" unit="m" min="1" max="50" start="10.36"/>
+    <Float64 name="deadrise" valueReference="38" description="sponson deadrise angle beta" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="0" max="0.5235987755982988" start="0.22689280275926285"/>
+    <Float64 name="wing_chord" valueReference="39" description="chord of the wing (tunnel ceiling)" causality="parameter" variability="fixed" unit="m" min="0.5" max="20" start="7.77"/>
+    <Float64 name="wing_span" valueReference="40" description="span of the wing (tunnel width) l" causality="parameter" variability="fixed" unit="m" min="0.2" max="10" start="2.27"/>
+    <Float64 name="wing_te_height" valueReference="41" description="height h0 of the wing&apos;s trailing edge above the keel line" causality="parameter" variability="fixed" unit="m" min="0" max="3" start="0.32"/>
+    <Float64 name="wing_incidence" valueReference="42" description="the wing angle a of Table 1: the flat ceiling&apos;s angle, leading edge higher, to the datum of wing_datum_trim" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="0" max="0.3490658503988659" start="0.08726646259971647"/>
+    <Float64 name="wing_datum_trim" valueReference="43" description="what a is measured from: the keel trimmed by this angle (0: a is the ceiling&apos;s incidence to the keel, reading A.3; the trial trim of about 4 deg: a is the ceiling&apos;s angle to the calm water at that attitude). The ceiling&apos;s incidence to the keel is wing_incidence - wing_datum_trim" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="-0.17453292519943295" max="0.17453292519943295" start="0"/>
+    <Float64 name="interference" valueReference="44" description="demihull interference factor Lambda: lift as 1/Lambda equal hulls of beam Lambda b (1/2: two independent sponsons; 1: one hull of beam b)" causality="parameter" variability="fixed" unit="1" min="0.5" max="1" start="0.5"/>
+    <Float64 name="keel_to_chine" valueReference="45" description="keel-to-chine width in eq. (8): each sponson is one half of a symmetric hull of beam 2 x 0.96 m" causality="parameter" variability="fixed" unit="m" min="0.05" max="5" start="0.96"/>
+    <Float64 name="added_mass_fraction" valueReference="46" description="surge added mass a11 as a fraction of m" causality="parameter" variability="fixed" unit="1" min="0" max="0.5" start="0.03"/>
+    <Float64 name="friction_allowance" valueReference="47" description="roughness allowance dC_F added to ITTC-1957" causality="parameter" variability="fixed" unit="1" min="0" max="0.01" start="0"/>
+    <Float64 name="gap_discharge" valueReference="48" description="discharge coefficient kappa of the gaps under the endplates (sponsons), eq. (12)" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="0.6"/>
+    <Float64 name="suction_factor" valueReference="49" description="leading-edge suction factor k_s" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="1"/>
+    <Float64 name="tunnel_friction_area" valueReference="50" description="wetted area of the tunnel (ceiling and walls) for air friction" causality="parameter" variability="fixed" unit="m2" min="0" max="100" start="28"/>
+    <Float64 name="upper_drag_area" valueReference="51" description="drag area C_D A of the upper structure&apos;s frontal area outside the tunnel inlet (its bluff-body drag, earth-horizontal); the deck&apos;s drag that grows with the trim is upper_lift_slope&apos;s" causality="parameter" variability="fixed" unit="m2" min="0" max="20" start="2.3"/>
+    <Float64 name="upper_drag_height" valueReference="52" description="height of the upper-structure drag above the CG" causality="parameter" variability="fixed" unit="m" min="-3" max="3" start="0.2"/>
+    <Int32 name="channel_steps" valueReference="53" description="Runge-Kutta steps along the chord for eq. (12)" causality="parameter" variability="fixed" min="4" max="2000" start="60"/>
+    <Int32 name="drives" valueReference="54" description="number of sterndrive-engine sets Np" causality="parameter" variability="fixed" min="1" max="4" start="2"/>
+    <Float64 name="gear_ratio" valueReference="55" description="engine rpm per propeller rpm" causality="parameter" variability="fixed" unit="1" min="0.5" max="5" start="1.25"/>
+    <Float64 name="rpm_max" valueReference="56" description="engine rpm limit (governor)" causality="parameter" variability="fixed" unit="1/min" min="1000" max="20000" start="6000"/>
+    <Float64 name="transmission_efficiency" valueReference="57" description="delivered / brake power (gearbox, shafting)" causality="parameter" variability="fixed" unit="1" min="0.5" max="1" start="0.95"/>
+    <Float64 name="propeller_diameter" valueReference="58" description="propeller diameter D" causality="parameter" variability="fixed" unit="m" min="0.1" max="2" start="0.401"/>
+    <Float64 name="wake_fraction" valueReference="59" description="Taylor wake fraction w_T" causality="parameter" variability="fixed" unit="1" min="0" max="0.5" start="0"/>
+    <Float64 name="thrust_deduction" valueReference="60" description="thrust deduction t" causality="parameter" variability="fixed" unit="1" min="0" max="0.5" start="0"/>
+    <Float64 name="propeller_aft" valueReference="61" description="propeller (and drive) aft of the transom" causality="parameter" variability="fixed" unit="m" min="0" max="3" start="0.6"/>
+    <Float64 name="propeller_below" valueReference="62" description="propeller shaft below the keel line" causality="parameter" variability="fixed" unit="m" min="-1" max="2" start="0.15"/>
+    <Float64 name="drive_drag_area" valueReference="63" description="drag area C_D A of one immersed drive (lower unit)" causality="parameter" variability="fixed" unit="m2" min="0" max="0.1" start="0.002"/>
+    <Float64 name="drive_lift_slope" valueReference="64" description="lift slope times area C_L_alpha A of one immersed drive, m2 per rad (lower unit and anti-ventilation plate as a lifting surface): lift = q C_L_alpha A (trim + drive_angle), earth vertical, at the drive; low confidence" causality="parameter" variability="fixed" unit="m2" min="0" max="1" start="0.1"/>
+    <Float64 name="drive_span" valueReference="65" description="span of the drive&apos;s lifting surface, for its induced drag L^2 / (q pi b^2)" causality="parameter" variability="fixed" unit="m" min="0.01" max="2" start="0.4"/>
+    <Float64 name="drive_below" valueReference="66" description="centre of the drive&apos;s drag below the keel line" causality="parameter" variability="fixed" unit="m" min="-1" max="2" start="0.3"/>
+    <Float64 name="rho_water" valueReference="67" description="water density" causality="parameter" variability="fixed" unit="kg/m3" min="900" max="1100" start="1025"/>
+    <Float64 name="nu_water" valueReference="68" description="water kinematic viscosity" causality="parameter" variability="fixed" unit="m2/s" min="0.0000001" max="0.0001" start="0.00000119"/>
+    <Float64 name="rho_air" valueReference="69" description="air density" causality="parameter" variability="fixed" unit="kg/m3" min="0.5" max="2" start="1.225"/>
+    <Float64 name="nu_air" valueReference="70" description="air kinematic viscosity" causality="parameter" variability="fixed" unit="m2/s" min="0.000001" max="0.001" start="0.0000146"/>
+    <Float64 name="g" valueReference="71" description="gravitational acceleration" causality="parameter" variability="fixed" unit="m/s2" min="9" max="10.5" start="9.81"/>
+    <Int32 name="stability_border" valueReference="72" description="the stability border of sec. 3.3 (output trim_limit): 1 = Savitsky&apos;s porpoising limit for one sponson (deadrise, Lambda b beam, Lambda of the weight, against the water speed); 0 = the three-point table trim_limit_*" causality="parameter" variability="fixed" min="0" max="1" start="1"/>
+    <Float64 name="trim_limit_speeds" valueReference="73" description="the stability border&apos;s table: the speeds of its three points (trim_limit_speed_1 ... _3)" causality="parameter" variability="fixed" unit="m/s" displayUnit="kn" min="0" max="100" start="15.433333333333334 30.866666666666667 59.16111111111112">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="trim_limits" valueReference="74" description="the stability border&apos;s table: the largest stable trim at each speed of trim_limit_speeds (trim_limit_1 ... _3)" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="0" max="0.5" start="0.2617993877991494 0.05323254218582705 0.04537856055185257">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="speed_start" valueReference="79" description="speed at the start; heave and trim start in their quasi-static equilibrium at it (0: from rest)" causality="parameter" variability="fixed" unit="m/s" displayUnit="kn" min="0" max="70" start="0"/>
+    <Float64 name="time_step" valueReference="80" description="internal time step of eq. (20) (communication steps are split into equal internal steps no longer than this); tunable between steps" causality="parameter" variability="tunable" unit="s" min="0.0001" max="2" start="0.05"/>
+    <Float64 name="newton_tolerance" valueReference="81" description="largest scaled residual of eqs. (18)-(20) accepted (forces / weight, moment / (weight x LCG))" causality="parameter" variability="fixed" unit="1" min="0.00000000000001" max="0.001" start="0.000000001"/>
+    <Float64 name="transom_dry_froude" valueReference="82" description="transom Froude number V / sqrt(g d) (d: the keel&apos;s depth at the transom, or the wing trailing edge&apos;s) from which the transom runs dry: below it the water behind the wetted transom balances the aft pull of the hydrostatic part of Savitsky&apos;s lift (at rest fully: buoyancy is vertical), faded out by a smoothstep in F_nT / transom_dry_froude; outside the paper&apos;s planing model" causality="parameter" variability="fixed" unit="1" min="1" max="20" start="5"/>
+    <Float64 name="transom_reverse_drag" valueReference="83" description="pressure drag coefficient of the wetted transoms (sponsons&apos; and the tunnel&apos;s above the wing&apos;s trailing edge) when the water flows from astern (speed &lt; current_x), on their wetted area; outside the paper&apos;s planing model" causality="parameter" variability="fixed" unit="1" min="0" max="3" start="1"/>
+    <Float64 name="transom_pressure_coefficient" valueReference="84" description="pressure resistance coefficient c6 of the wetted transoms moving forward at low speed, on their wetted area, times the wetted share (1 at rest, 0 from transom_dry_froude); outside the paper&apos;s planing model" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="0.2"/>
+    <Float64 name="upper_planform_area" valueReference="85" description="area of the deck seen from above (the upper surface that lifts with the trim: the upper structure&apos;s normal force is q upper_planform_area C_N)" causality="parameter" variability="fixed" unit="m2" min="0" max="200" start="43.4"/>
+    <Float64 name="upper_lift_slope" valueReference="86" description="the deck&apos;s upper-surface share of a flat plate&apos;s attached-flow normal-force slope: C_N = upper_lift_slope sin(trim) cos(trim) + upper_crossflow sin(trim)^2 on upper_planform_area, normal to the deck (parallel to the keel, zero-lift trim 0), so the lift is N cos(trim) and the drag N sin(trim); none with air from astern" causality="parameter" variability="fixed" unit="1" min="0" max="3" start="0.32"/>
+    <Float64 name="upper_crossflow" valueReference="87" description="the deck&apos;s upper-surface share of a low-aspect-ratio plate&apos;s cross-flow (separated, nonlinear) normal force coefficient C_DC, acting at the planform&apos;s centroid (half length_overall from the transom)" causality="parameter" variability="fixed" unit="1" min="0" max="3" start="1"/>
+    <Float64 name="upper_lift_centre" valueReference="88" description="centre of pressure of the deck&apos;s attached-flow normal force, forward of the transom along the keel (its moment about the CG is bow up when forward of lcg)" causality="parameter" variability="fixed" unit="m" min="0" max="50" start="5.83"/>
+    <Float64 name="time" valueReference="89" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="4"/>
+    <Output valueReference="5"/>
+    <Output valueReference="6"/>
+    <Output valueReference="7"/>
+    <Output valueReference="8"/>
+    <Output valueReference="9"/>
+    <Output valueReference="10"/>
+    <Output valueReference="11"/>
+    <Output valueReference="12"/>
+    <Output valueReference="13"/>
+    <Output valueReference="14"/>
+    <Output valueReference="15"/>
+    <Output valueReference="16"/>
+    <Output valueReference="17"/>
+    <Output valueReference="18"/>
+    <Output valueReference="19"/>
+    <Output valueReference="20"/>
+    <Output valueReference="21"/>
+    <Output valueReference="22"/>
+    <Output valueReference="23"/>
+    <Output valueReference="24"/>
+    <Output valueReference="25"/>
+    <Output valueReference="26"/>
+    <Output valueReference="27"/>
+    <Output valueReference="28"/>
+    <Output valueReference="29"/>
+    <Output valueReference="30"/>
+    <Output valueReference="31"/>
+    <Output valueReference="32"/>
+    <ContinuousStateDerivative valueReference="4"/>
+    <ContinuousStateDerivative valueReference="5"/>
+    <InitialUnknown valueReference="4"/>
+    <InitialUnknown valueReference="5"/>
+    <InitialUnknown valueReference="6"/>
+    <InitialUnknown valueReference="7"/>
+    <InitialUnknown valueReference="8"/>
+    <InitialUnknown valueReference="9"/>
+    <InitialUnknown valueReference="10"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+  </ModelStructure>
+  <Annotations>
+    <Annotation type="marine_fmus">
+      <Platforms>
+        <Platform name="x86_64-linux" binary="binaries/x86_64-linux/catamaran.so"/>
+        <Platform name="x86_64-windows" binary="binaries/x86_64-windows/catamaran.dll"/>
+        <Platform name="aarch64-linux" binary="binaries/aarch64-linux/catamaran.so"/>
+      </Platforms>
+    </Annotation>
+  </Annotations>
+</fmiModelDescription>

@@ -1,0 +1,368 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="cplane" instantiationToken="{59e255ed-1525-329a-927a-f07fdc353b58}" description="Tethered ocean current turbine (the 1/30-scale Aquantis C-Plane of VanZwieten et al. 2006): 18-state rigid body, hydrofoils with stall, rotors, cables and yoke, trim and eigenvalues" author="marine_fmus" version="0.1.0" license="MIT" generationTool="fmu-build 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="cplane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
+  <CoSimulation modelIdentifier="cplane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="kn" factor="1.9438444924406046" offset="0"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1/min">
+      <BaseUnit s="-1" factor="0.016666666666666666"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232" offset="0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
+    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
+    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
+    <Category name="logCalls" description="every fmi3 function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="720" stepSize="0.1"/>
+  <ModelVariables>
+    <Float64 name="delta_wingtip_port" valueReference="0" description="port wingtip deflection (pitch of the wingtip relative to the body x axis, nose up positive)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.5235987755982988" start="-0.0942477796076938"/>
+    <Float64 name="delta_wingtip_starboard" valueReference="1" description="starboard wingtip deflection (nose up positive)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.5235987755982988" start="-0.0942477796076938"/>
+    <Float64 name="delta_canard" valueReference="2" description="canard deflection (nose up positive)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.5235987755982988" start="0.12217304763960307"/>
+    <Float64 name="pitch_rotor_port" valueReference="3" description="port rotor blade pitch, the range of the rotor tables (paper: 10-14 deg)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="0.17453292519943295" max="0.24434609527920614" start="0.20943951023931956"/>
+    <Float64 name="pitch_rotor_starboard" valueReference="4" description="starboard rotor blade pitch" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="0.17453292519943295" max="0.24434609527920614" start="0.20943951023931956"/>
+    <Boolean name="feathered_port" valueReference="5" description="port rotor feathered (null mode): no torque, flat-plate drag only (eq. 23)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="feathered_starboard" valueReference="6" description="starboard rotor feathered" causality="input" variability="discrete" start="false"/>
+    <Float64 name="current_x" valueReference="7" description="water velocity, earth frame X (the paper&apos;s 0.3 m/s tow-tank case: -0.3)" causality="input" variability="continuous" unit="m/s" min="-20" max="20" start="-0.3"/>
+    <Float64 name="current_y" valueReference="8" description="water velocity, earth frame Y" causality="input" variability="continuous" unit="m/s" min="-20" max="20" start="0"/>
+    <Float64 name="current_z" valueReference="9" description="water velocity, earth frame Z (down)" causality="input" variability="continuous" unit="m/s" min="-20" max="20" start="0"/>
+    <Float64 name="x" valueReference="10" description="CG position X, earth frame, origin at the tow point" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y" valueReference="11" description="CG position Y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="z" valueReference="12" description="CG position Z (down)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="height" valueReference="13" description="height of the CG above the tow point, -Z: not a depth (the tow point is tow_depth, 6.5 m by default, below the free surface; paper 000&apos;s heights 3.5-5 m are above it); the depth below the surface is the output depth" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="phi" valueReference="14" description="roll angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="theta" valueReference="15" description="pitch angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="psi" valueReference="16" description="yaw angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="u" valueReference="17" description="body velocity, x (forward)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="v" valueReference="18" description="body velocity, y (starboard)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="w" valueReference="19" description="body velocity, z (down)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="p" valueReference="20" description="roll rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="q" valueReference="21" description="pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="r" valueReference="22" description="yaw rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="yoke_x" valueReference="23" description="cable yoke position X, earth frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="yoke_y" valueReference="24" description="cable yoke position Y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="yoke_z" valueReference="25" description="cable yoke position Z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="yoke_u" valueReference="26" description="cable yoke velocity X, earth frame" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="yoke_v" valueReference="27" description="cable yoke velocity Y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="yoke_w" valueReference="28" description="cable yoke velocity Z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="tension_main" valueReference="29" description="tension of the main cable (tow point to yoke)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="tension_port" valueReference="30" description="tension of the port bridle (yoke to port nacelle)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="tension_starboard" valueReference="31" description="tension of the starboard bridle" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="thrust_port" valueReference="32" description="port rotor thrust (or feathered drag), eq. 20/23" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="thrust_starboard" valueReference="33" description="starboard rotor thrust" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="torque_port" valueReference="34" description="port rotor torque from the water, eq. 21" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_starboard" valueReference="35" description="starboard rotor torque from the water" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="rpm_port" valueReference="36" description="port rotor speed, eq. 19" causality="output" variability="continuous" initial="calculated" unit="1/min"/>
+    <Float64 name="rpm_starboard" valueReference="37" description="starboard rotor speed, eq. 19" causality="output" variability="continuous" initial="calculated" unit="1/min"/>
+    <Float64 name="power_port" valueReference="38" description="port rotor shaft power, torque x speed" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power_starboard" valueReference="39" description="starboard rotor shaft power" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="alpha_canard" valueReference="40" description="canard angle of attack" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="alpha_wingtip_port" valueReference="41" description="port wingtip angle of attack" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="alpha_wingtip_starboard" valueReference="42" description="starboard wingtip angle of attack" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Boolean name="stalled_canard" valueReference="43" description="the canard is stalled (|alpha| beyond its polar: flat plate, eqs. 13-15)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="stalled_wingtip_port" valueReference="44" description="the port wingtip is stalled" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="stalled_wingtip_starboard" valueReference="45" description="the starboard wingtip is stalled" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="surfaced" valueReference="46" description="some component is partly out of the water (with free_surface its loads and buoyancy are reduced in proportion); the log names the first part to break the surface" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="blades_surfaced" valueReference="47" description="the rotor blades reach the surface: paper 000 section 4.3&apos;s criterion for surfacing (a height of 6.0 m at zero pitch and roll with the default tow_depth)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="force_x" valueReference="48" description="total force on the C-Plane, body x" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force_y" valueReference="49" description="total force on the C-Plane, body y" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force_z" valueReference="50" description="total force on the C-Plane, body z" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="moment_x" valueReference="51" description="total moment about the CG, body x" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="moment_y" valueReference="52" description="total moment about the CG, body y" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="moment_z" valueReference="53" description="total moment about the CG, body z" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="internal_steps" valueReference="54" description="integrator steps taken so far (accepted)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="rhs_evaluations" valueReference="55" description="right-hand-side evaluations so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Boolean name="trim_start" valueReference="56" description="solve the equilibrium of section 3 at initialisation and start from it" causality="parameter" variability="fixed" start="true"/>
+    <Boolean name="deflections_from_trim" valueReference="57" description="false: the deflection inputs are the deflections (their start values hold the 4.0 m trim at 0.3 m/s only); true: they are increments on the equilibrium deflections trim_delta_wingtip and trim_delta_canard that trim_start solves, so inputs of 0 hold the equilibrium at any height_start, pitch_start, current and rotor setting (set the three deflection inputs to 0 with it; without trim_start the increments are on 0)" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="height_start" valueReference="58" description="CG height above the tow point at the start" causality="parameter" variability="fixed" unit="m" min="0.5" max="300" start="4"/>
+    <Float64 name="pitch_start" valueReference="59" description="pitch at the start (the trim holds it)" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.5235987755982988" start="0"/>
+    <Float64 name="trim_delta_wingtip" valueReference="60" description="symmetric wingtip deflection of the equilibrium (with trim_start)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="trim_delta_canard" valueReference="61" description="canard deflection of the equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="trim_residual" valueReference="62" description="the equilibrium&apos;s largest acceleration made dimensionless: each linear acceleration (body and yoke, m/s2) divided by g = 9.80665 m/s2, each angular acceleration (rad/s2) by g / L with L = 1 m x froude_scale (the rotor diameter), the largest of them; the same at every Froude scale. The equilibrium is accepted when the largest acceleration in SI is below 1e-4 m/s2 or rad/s2, the paper&apos;s criterion (about 1e-5 here)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1"/>
+    <Float64 name="eig_re" valueReference="63" description="real parts of the 18 eigenvalues of the system linearised at the equilibrium (eq. 29), most negative first; 0 without trim_start" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s">
+      <Dimension start="18"/>
+    </Float64>
+    <Float64 name="eig_im" valueReference="81" description="imaginary parts of the 18 eigenvalues, in the order of eig_re (conjugate pairs adjacent, positive part first)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad/s">
+      <Dimension start="18"/>
+    </Float64>
+    <Float64 name="froude_scale" valueReference="99" description="geometric scale relative to the 1/30 model: 1 = the paper&apos;s model, 30 = full size; every parameter and table is scaled by Froude similarity (lengths x s, masses x s^3, times and velocities x sqrt(s)); inputs, outputs and the start height are then at that scale" causality="parameter" variability="fixed" unit="1" min="0.01" max="1000" start="1"/>
+    <Float64 name="rho_water" valueReference="100" description="water density" causality="parameter" variability="fixed" unit="kg/m3" min="900" max="1100" start="1025"/>
+    <Boolean name="free_surface" valueReference="101" description="the water has a surface tow_depth above the tow point: parts that leave it lose lift, thrust, drag and buoyancy in proportion; false: water all the way up, as in the paper&apos;s runs (Test 4 climbs 4.1 m from 3.5 m, past the 6.0 m where the blades reach the surface); surfaced and blades_surfaced are reported either way" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="tow_depth" valueReference="102" description="depth of the tow point below the water surface" causality="parameter" variability="fixed" unit="m" min="0" max="10000" start="6.5"/>
+    <Float64 name="mass" valueReference="103" description="mass of the C-Plane" causality="parameter" variability="fixed" unit="kg" min="0.001" start="90"/>
+    <Float64 name="buoyancy" valueReference="104" description="total buoyancy force B_T (eqs. 7-8)" causality="parameter" variability="fixed" unit="N" min="0" start="882.5985"/>
+    <Float64 name="cb_x" valueReference="105" description="centre of buoyancy relative to the CG, body x" causality="parameter" variability="fixed" unit="m" start="0"/>
+    <Float64 name="cb_z" valueReference="106" description="centre of buoyancy relative to the CG, body z (negative: above)" causality="parameter" variability="fixed" unit="m" start="-0.01"/>
+    <Float64 name="ixx" valueReference="107" description="roll moment of inertia about the CG" causality="parameter" variability="fixed" unit="kg.m2" min="0.000001" start="25"/>
+    <Float64 name="iyy" valueReference="108" description="pitch moment of inertia about the CG" causality="parameter" variability="fixed" unit="kg.m2" min="0.000001" start="6"/>
+    <Float64 name="izz" valueReference="109" description="yaw moment of inertia about the CG" causality="parameter" variability="fixed" unit="kg.m2" min="0.000001" start="30"/>
+    <Float64 name="cg_x" valueReference="110" description="CG position relative to the design reference point R (wing root quarter chord), body x" causality="parameter" variability="fixed" unit="m" start="-0.02"/>
+    <Float64 name="cg_z" valueReference="111" description="CG position relative to R, body z" causality="parameter" variability="fixed" unit="m" start="0"/>
+    <Float64 name="body_height" valueReference="112" description="vertical extent over which the buoyancy leaves the water when the C-Plane surfaces" causality="parameter" variability="fixed" unit="m" min="0" start="0.3"/>
+    <Float64 name="wing_span" valueReference="113" description="span of the fixed main wing (between the wingtips)" causality="parameter" variability="fixed" unit="m" min="0.001" start="1.6"/>
+    <Float64 name="wing_chord" valueReference="114" description="mean chord of the main wing" causality="parameter" variability="fixed" unit="m" min="0.001" start="0.225"/>
+    <Float64 name="wing_root_angle" valueReference="115" description="incidence of the main wing relative to the body x axis" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" start="0.04537856055185257"/>
+    <Float64 name="wingtip_span" valueReference="116" description="span (length) of each wingtip" causality="parameter" variability="fixed" unit="m" min="0.001" start="0.5"/>
+    <Float64 name="wingtip_chord" valueReference="117" description="mean chord of each wingtip" causality="parameter" variability="fixed" unit="m" min="0.001" start="0.12"/>
+    <Float64 name="wingtip_x" valueReference="118" description="the wingtips&apos; quarter chord (where their lift acts) relative to R, body x (negative: behind)" causality="parameter" variability="fixed" unit="m" start="-0.079"/>
+    <Float64 name="canard_span" valueReference="119" description="span of the canard" causality="parameter" variability="fixed" unit="m" min="0.001" start="0.6"/>
+    <Float64 name="canard_chord" valueReference="120" description="mean chord of the canard" causality="parameter" variability="fixed" unit="m" min="0.001" start="0.13"/>
+    <Float64 name="canard_x" valueReference="121" description="canard quarter chord ahead of R" causality="parameter" variability="fixed" unit="m" start="0.9"/>
+    <Float64 name="flat_plate_normal" valueReference="122" description="normal drag coefficient C_n^dfp of a stalled foil (eq. 13)" causality="parameter" variability="fixed" unit="1" min="0" start="1.2"/>
+    <Float64 name="flat_plate_tangential" valueReference="123" description="tangential drag coefficient C_t^dfp of a flat plate (stalled foils eq. 13, feathered blades eq. 23)" causality="parameter" variability="fixed" unit="1" min="0" start="0.01"/>
+    <Float64 name="nacelle_y" valueReference="124" description="lateral position of each nacelle axis (and rotor hub)" causality="parameter" variability="fixed" unit="m" min="0" start="0.6"/>
+    <Float64 name="nacelle_x" valueReference="125" description="nacelle centre ahead of R" causality="parameter" variability="fixed" unit="m" start="-0.15"/>
+    <Float64 name="nacelle_length" valueReference="126" description="nacelle ellipsoid length" causality="parameter" variability="fixed" unit="m" min="0.001" start="1"/>
+    <Float64 name="nacelle_diameter" valueReference="127" description="nacelle ellipsoid diameter" causality="parameter" variability="fixed" unit="m" min="0.001" start="0.2"/>
+    <Float64 name="nacelle_cd_tangential" valueReference="128" description="nacelle drag coefficient for axial flow, on the frontal area (eq. 24)" causality="parameter" variability="fixed" unit="1" min="0" start="0.1"/>
+    <Float64 name="nacelle_cd_normal" valueReference="129" description="nacelle drag coefficient for cross flow, on the side area (eq. 24)" causality="parameter" variability="fixed" unit="1" min="0" start="0.6"/>
+    <Float64 name="rotor_x" valueReference="130" description="rotor hub ahead of R (negative: behind)" causality="parameter" variability="fixed" unit="m" start="-0.6"/>
+    <Float64 name="rotor_diameter" valueReference="131" description="rotor diameter d_r" causality="parameter" variability="fixed" unit="m" min="0.001" start="1"/>
+    <Float64 name="tip_speed_ratio" valueReference="132" description="tip speed over axial water speed, fixing the RPM (eq. 19)" causality="parameter" variability="fixed" unit="1" min="0" start="4.605"/>
+    <Float64 name="rotor_inertia" valueReference="133" description="polar moment of inertia I_x^r of one rotor (gyroscopic moment, eq. 22)" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.34"/>
+    <Float64 name="blade_area" valueReference="134" description="total blade planform area A_t = n_rb c_rb d_r / 2 of one rotor (feathered drag, eq. 23)" causality="parameter" variability="fixed" unit="m2" min="0" start="0.158"/>
+    <Float64 name="attach_z" valueReference="135" description="bridle attachment below R (negative: above); x is 0.15 m ahead of the main wing&apos;s trailing edge" causality="parameter" variability="fixed" unit="m" start="-0.0385"/>
+    <Float64 name="cable_main_length" valueReference="136" description="unstretched length of the main cable, tow point to yoke" causality="parameter" variability="fixed" unit="m" min="0.001" start="20"/>
+    <Float64 name="cable_bridle_length" valueReference="137" description="unstretched length of each bridle, yoke to nacelle" causality="parameter" variability="fixed" unit="m" min="0.001" start="1"/>
+    <Float64 name="cable_diameter" valueReference="138" description="cable diameter d_c" causality="parameter" variability="fixed" unit="m" min="0.00001" start="0.004"/>
+    <Float64 name="cable_ea" valueReference="139" description="axial stiffness EA_c of the cables" causality="parameter" variability="fixed" unit="N" min="1" start="1000000"/>
+    <Float64 name="cable_damping" valueReference="140" description="internal damping C_D^c of the cables (damping force C ds/dt / l_c)" causality="parameter" variability="fixed" unit="N.s" min="0" start="500"/>
+    <Float64 name="cable_density" valueReference="141" description="cable density rho_c" causality="parameter" variability="fixed" unit="kg/m3" min="0" start="1100"/>
+    <Float64 name="cable_normal_drag" valueReference="142" description="normal drag coefficient C_n^c of the cable" causality="parameter" variability="fixed" unit="1" min="0" start="1.2"/>
+    <Float64 name="yoke_mass" valueReference="143" description="mass of the yoke hardware (half of each cable element&apos;s mass is added to it)" causality="parameter" variability="fixed" unit="kg" min="0.000001" start="0.5"/>
+    <Float64 name="yoke_volume" valueReference="144" description="displaced volume of the yoke hardware" causality="parameter" variability="fixed" unit="m3" min="0" start="0.00045"/>
+    <Int32 name="integrator" valueReference="145" description="0: modified Rosenbrock order 2 (stiff, the paper&apos;s choice) keeping its Jacobian while steps succeed (a W-method), 1: Dormand-Prince 5(4) (explicit, for comparison), 2: the same Rosenbrock method with a fresh Jacobian every step, 3 (the default): the Rosenbrock W-method ROS34PW2 of Rang &amp; Angermann (2005), order 3(2), keeping its Jacobian, with a PI step-size controller" causality="parameter" variability="fixed" min="0" max="3" start="3"/>
+    <Float64 name="rtol" valueReference="146" description="relative tolerance of the internal integrator" causality="parameter" variability="fixed" unit="1" min="0.000000000001" max="1" start="0.0000001"/>
+    <Float64 name="atol" valueReference="147" description="absolute tolerance of the internal integrator at model scale (state units); under froude_scale each state&apos;s tolerance scales with its dimension: lengths x s, velocities x sqrt(s), rates / sqrt(s), angles unchanged" causality="parameter" variability="fixed" unit="1" min="0.00000000000001" max="1" start="0.00000001"/>
+    <Float64 name="max_step" valueReference="148" description="largest internal step" causality="parameter" variability="fixed" unit="s" min="0.000001" max="10000" start="1"/>
+    <Float64 name="stall_transition" valueReference="149" description="band of angle of attack beyond the polar&apos;s ends (+-22 deg) over which a foil&apos;s loads pass smoothly from the polar&apos;s end values to the stalled flat plate&apos;s (eq. 13); 0: the paper&apos;s sharp switch" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="0" max="0.17453292519943295" start="0.017453292519943295"/>
+    <Float64 name="canard_stall_angle" valueReference="150" description="the canard&apos;s positive stall angle: its polar ends there (the rows of resources/foil_naca65618.csv above it dropped, the end point interpolated), the flat plate of eq. 13 beyond it (over stall_transition); the wingtips and main wing keep the table&apos;s 22 deg" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.3839724354387525" start="0.3839724354387525"/>
+    <Float64 name="feathered_blade_lift_slope" valueReference="151" description="lift slope (per radian) of each feathered blade as a flat plate in cross flow (the rotor plane&apos;s relative velocity over the axial one as its angle of attack); summed over the equally spaced blades the force is -1/2 rho |u_x| (A_t/2) C_La (0, u_y, u_z) at the hub. 0: the paper&apos;s eq. 23 (drag only)" causality="parameter" variability="fixed" unit="1" min="0" max="6.3" start="0"/>
+    <Boolean name="nacelle_munk_moment" valueReference="152" description="add the Munk moment of each nacelle ellipsoid at incidence, M = (k2 - k1) rho V u_x (0, u_z, -u_y), with Lamb&apos;s added-mass coefficients k1, k2 of its fineness (nacelle_length / nacelle_diameter; 0.059 and 0.895 at 5); false: the paper&apos;s eqs. 24-25 (drag only)" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="depth" valueReference="153" description="depth of the CG below the free surface, positive down: tow_depth - height (Z + tow_depth); the quantity a depth command (cplane_depth) and the ocean&apos;s query point z take" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="der(u)" valueReference="154" description="body acceleration du/dt" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="17"/>
+    <Float64 name="der(v)" valueReference="155" description="dv/dt" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="18"/>
+    <Float64 name="der(w)" valueReference="156" description="dw/dt" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="19"/>
+    <Float64 name="der(p)" valueReference="157" description="roll acceleration dp/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="20"/>
+    <Float64 name="der(q)" valueReference="158" description="dq/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="21"/>
+    <Float64 name="der(r)" valueReference="159" description="dr/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="22"/>
+    <Float64 name="der(x)" valueReference="160" description="dX/dt, earth frame" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="10"/>
+    <Float64 name="der(y)" valueReference="161" description="dY/dt" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="11"/>
+    <Float64 name="der(z)" valueReference="162" description="dZ/dt" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="12"/>
+    <Float64 name="der(phi)" valueReference="163" description="Euler angle rate dphi/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="14"/>
+    <Float64 name="der(theta)" valueReference="164" description="dtheta/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="15"/>
+    <Float64 name="der(psi)" valueReference="165" description="dpsi/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="16"/>
+    <Float64 name="der(yoke_u)" valueReference="166" description="yoke acceleration, X" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="26"/>
+    <Float64 name="der(yoke_v)" valueReference="167" description="yoke acceleration, Y" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="27"/>
+    <Float64 name="der(yoke_w)" valueReference="168" description="yoke acceleration, Z" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="28"/>
+    <Float64 name="der(yoke_x)" valueReference="169" description="dyoke_x/dt (= yoke_u)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="23"/>
+    <Float64 name="der(yoke_y)" valueReference="170" description="dyoke_y/dt" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="24"/>
+    <Float64 name="der(yoke_z)" valueReference="171" description="dyoke_z/dt" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="25"/>
+    <Float64 name="time" valueReference="172" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="10"/>
+    <Output valueReference="11"/>
+    <Output valueReference="12"/>
+    <Output valueReference="13"/>
+    <Output valueReference="14"/>
+    <Output valueReference="15"/>
+    <Output valueReference="16"/>
+    <Output valueReference="17"/>
+    <Output valueReference="18"/>
+    <Output valueReference="19"/>
+    <Output valueReference="20"/>
+    <Output valueReference="21"/>
+    <Output valueReference="22"/>
+    <Output valueReference="23"/>
+    <Output valueReference="24"/>
+    <Output valueReference="25"/>
+    <Output valueReference="26"/>
+    <Output valueReference="27"/>
+    <Output valueReference="28"/>
+    <Output valueReference="29"/>
+    <Output valueReference="30"/>
+    <Output valueReference="31"/>
+    <Output valueReference="32"/>
+    <Output valueReference="33"/>
+    <Output valueReference="34"/>
+    <Output valueReference="35"/>
+    <Output valueReference="36"/>
+    <Output valueReference="37"/>
+    <Output valueReference="38"/>
+    <Output valueReference="39"/>
+    <Output valueReference="40"/>
+    <Output valueReference="41"/>
+    <Output valueReference="42"/>
+    <Output valueReference="43"/>
+    <Output valueReference="44"/>
+    <Output valueReference="45"/>
+    <Output valueReference="46"/>
+    <Output valueReference="47"/>
+    <Output valueReference="48"/>
+    <Output valueReference="49"/>
+    <Output valueReference="50"/>
+    <Output valueReference="51"/>
+    <Output valueReference="52"/>
+    <Output valueReference="53"/>
+    <Output valueReference="54"/>
+    <Output valueReference="55"/>
+    <Output valueReference="153"/>
+    <ContinuousStateDerivative valueReference="154"/>
+    <ContinuousStateDerivative valueReference="155"/>
+    <ContinuousStateDerivative valueReference="156"/>
+    <ContinuousStateDerivative valueReference="157"/>
+    <ContinuousStateDerivative valueReference="158"/>
+    <ContinuousStateDerivative valueReference="159"/>
+    <ContinuousStateDerivative valueReference="160"/>
+    <ContinuousStateDerivative valueReference="161"/>
+    <ContinuousStateDerivative valueReference="162"/>
+    <ContinuousStateDerivative valueReference="163"/>
+    <ContinuousStateDerivative valueReference="164"/>
+    <ContinuousStateDerivative valueReference="165"/>
+    <ContinuousStateDerivative valueReference="166"/>
+    <ContinuousStateDerivative valueReference="167"/>
+    <ContinuousStateDerivative valueReference="168"/>
+    <ContinuousStateDerivative valueReference="169"/>
+    <ContinuousStateDerivative valueReference="170"/>
+    <ContinuousStateDerivative valueReference="171"/>
+    <InitialUnknown valueReference="10"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="81"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
+    <InitialUnknown valueReference="156"/>
+    <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
+    <InitialUnknown valueReference="161"/>
+    <InitialUnknown valueReference="162"/>
+    <InitialUnknown valueReference="163"/>
+    <InitialUnknown valueReference="164"/>
+    <InitialUnknown valueReference="165"/>
+    <InitialUnknown valueReference="166"/>
+    <InitialUnknown valueReference="167"/>
+    <InitialUnknown valueReference="168"/>
+    <InitialUnknown valueReference="169"/>
+    <InitialUnknown valueReference="170"/>
+    <InitialUnknown valueReference="171"/>
+  </ModelStructure>
+  <Annotations>
+    <Annotation type="marine_fmus">
+      <Platforms>
+        <Platform name="x86_64-linux" binary="binaries/x86_64-linux/cplane.so"/>
+        <Platform name="x86_64-windows" binary="binaries/x86_64-windows/cplane.dll"/>
+        <Platform name="aarch64-linux" binary="binaries/aarch64-linux/cplane.so"/>
+      </Platforms>
+    </Annotation>
+  </Annotations>
+</fmiModelDescription>
