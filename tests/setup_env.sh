@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Creates .venv with the Python test harness (tests/python/requirements.txt) and the campaign runner
 # (pyproject.toml, editable) if it is missing or stale,
-# and installs the Windows cross toolchain (tests/setup_cross.sh) unless FMU_BUILD_LINUX64_ONLY is set.
+# and installs the cross toolchains, Windows and aarch64 Linux (tests/setup_cross.sh), unless FMU_BUILD_LINUX64_ONLY is set.
 # Sourced by examples/run_default.sh and tests/run_all.sh; needs python3 with venv and the registries
 # (the cross toolchain: root on Debian, or installed beforehand).
 set -euo pipefail

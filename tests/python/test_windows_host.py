@@ -21,10 +21,10 @@ x86_64's by 8.1e-9 in cplane, since the libraries round sin, exp and atan2 diffe
 bit and the error-controlled integrators take different step-size decisions from it
 (docs/platforms.md).
 
-aarch64: FMI 2.0 names no aarch64 platform, so the archives in dist/ carry none; the test builds
-the library for aarch64-unknown-linux-gnu from the same sources (release profile, as fmu-build
-builds the others) and puts it beside the unpacked archive's binaries as
-`binaries/aarch64-linux/<id>.so`, FMI 3.0's name for the platform, where the aarch64 host looks.
+aarch64: FMI 2.0 names no aarch64 platform, so the FMI 2.0 archives in dist/ carry none; the FMI 3.0
+archive of the same model (dist/fmi3/<id>.fmu) carries `binaries/aarch64-linux/<id>.so`, built by
+fmu-build from the same sources and exporting the fmi2 functions too. The test puts that binary beside
+the unpacked FMI 2.0 archive's, under the same folder name, where the aarch64 host looks.
 
 Wine 8 (Debian 12) lacks bcryptprimitives.dll, which Rust's standard library imports
 (ProcessPrng, Windows 10 and later): tests/fmu_host/bcryptprimitives/ builds a test-only stand-in
@@ -92,7 +92,6 @@ class Hosts:
     windows: Path
     wine: str
     arm: Path  # the aarch64 host program
-    arm_library: Path  # the aarch64 build of the FMUs' library
     qemu: str
 
 
@@ -111,10 +110,9 @@ def hosts() -> Hosts:
     subprocess.run(
         [cargo, "build", "--release", "-q", "-p", "fmu_host", "--target", WIN_TARGET], cwd=REPO, check=True, env=env
     )
-    # The aarch64 host and library, as fmu-build builds the linux64 library (release, --lib).
+    # The aarch64 host (the library it loads is the FMI 3.0 archive's, which fmu-build built).
     subprocess.run(
-        [cargo, "build", "--release", "-q", "-p", "fmu_host", "-p", "marine_fmus", "--lib", "--bins",
-         "--target", ARM_TARGET], cwd=REPO, check=True, env=env
+        [cargo, "build", "--release", "-q", "-p", "fmu_host", "--target", ARM_TARGET], cwd=REPO, check=True, env=env
     )
     folder = TARGET / "fmu_host_win64"
     folder.mkdir(parents=True, exist_ok=True)
@@ -129,9 +127,21 @@ def hosts() -> Hosts:
         out = REPO / "out" / "tests"
         out.mkdir(parents=True, exist_ok=True)
         (out / "wineboot.txt").write_text(f"wineboot -i (a new wine prefix) {time.monotonic() - start:.1f} s\n")
-    arm = TARGET / ARM_TARGET / "release"
-    return Hosts(TARGET / "release" / "fmu_host", folder / "fmu_host.exe", wine, arm / "fmu_host",
-                 arm / "libmarine_fmus.so", qemu)
+    return Hosts(TARGET / "release" / "fmu_host", folder / "fmu_host.exe", wine,
+                 TARGET / ARM_TARGET / "release" / "fmu_host", qemu)
+
+
+def aarch64_binary(fmu: Path, identifier: str) -> bytes:
+    """The aarch64 library of `fmu`'s FMI 3.0 sibling (dist/fmi3/<id>.fmu)."""
+    fmi3 = fmu.parent / "fmi3" / fmu.name
+    name = f"binaries/{ARM_FOLDER}/{identifier}.so"
+    if not fmi3.is_file():
+        pytest.fail(f"{fmi3} is missing: run `cargo run --release -p fmu-build`", pytrace=False)
+    with zipfile.ZipFile(fmi3) as z:
+        if name not in z.namelist():
+            pytest.fail(f"{fmi3} has no {name}: a linux64-only build? rerun `cargo run --release -p fmu-build`",
+                        pytrace=False)
+        return z.read(name)
 
 
 @dataclass
@@ -232,7 +242,7 @@ def runs(hosts: Hosts, fmu: Path, tmp_path: Path) -> dict[str, Run]:
     arm_dir = unpack(fmu, tmp_path / "aarch64" / fmu.stem)
     identifier = read_model_description(str(fmu)).coSimulation.modelIdentifier
     (arm_dir / "binaries" / ARM_FOLDER).mkdir(parents=True)
-    shutil.copy2(hosts.arm_library, arm_dir / "binaries" / ARM_FOLDER / f"{identifier}.so")
+    (arm_dir / "binaries" / ARM_FOLDER / f"{identifier}.so").write_bytes(aarch64_binary(fmu, identifier))
     # qemu (some 40 times slower than native) runs while wine starts and runs: wall time, not CPU.
     start = time.monotonic()
     arm = start_host([hosts.qemu, "-L", ARM_SYSROOT, str(hosts.arm), str(arm_dir)])
