@@ -152,6 +152,9 @@ pub fn model_description_for(info: &ModelInfo, platforms: &[Platform]) -> String
     x.finish()
 }
 
+/// The annotation of an array that names its elements' FMI 2.0 scalars.
+pub const ELEMENTS: &str = "org.marine_fmus.elements";
+
 /// The name of event indicator `i` (from 0) as an FMI 3.0 variable.
 pub fn indicator_name(i: usize) -> String {
     format!("event_indicator_{}", i + 1)
@@ -185,6 +188,15 @@ fn variable(x: &mut Xml, vars: &[Variable], g: &Grouped) {
     }
     x.open(ty, &a);
     if g.array.is_some() {
+        // Which FMI 2.0 scalars the elements are, by name, in order: a host that knows the FMI 2.0
+        // names (or both archives) finds each element.
+        x.open("Annotations", &[]);
+        x.open("Annotation", &[attr("type", ELEMENTS)]);
+        for e in &g.elements {
+            x.empty("Element", &[attr("name", vars[*e as usize].name)]);
+        }
+        x.close("Annotation");
+        x.close("Annotations");
         x.empty("Dimension", &[attr("start", g.elements.len().to_string())]);
     }
     if string {
@@ -266,11 +278,16 @@ mod tests {
         assert!(
             xml.contains(
                 "<Float64 name=\"k\" valueReference=\"3\" description=\"both gains\" causality=\"parameter\" \
-             variability=\"fixed\" unit=\"N\" start=\"2 3\">\n  <Dimension start=\"2\"/>\n</Float64>"
+             variability=\"fixed\" unit=\"N\" start=\"2 3\">\n  <Annotations>\n    <Annotation \
+             type=\"org.marine_fmus.elements\">\n      <Element name=\"k1\"/>\n      <Element \
+             name=\"k2\"/>\n    </Annotation>\n  </Annotations>\n  <Dimension start=\"2\"/>\n</Float64>"
             ),
             "{xml}"
         );
-        assert!(!xml.contains("\"k1\"") && !xml.contains("\"k2\""), "{xml}");
+        assert!(
+            !xml.contains("<Float64 name=\"k1\"") && !xml.contains("<Float64 name=\"k2\""),
+            "{xml}"
+        );
         // An output array without starts: a Dimension and no start attribute.
         assert!(xml.contains("<Float64 name=\"f\" valueReference=\"5\""), "{xml}");
         assert!(!xml.contains("name=\"f\" valueReference=\"5\" description=\"both forces\" causality=\"output\" variability=\"continuous\" initial=\"calculated\" unit=\"N\" start"), "{xml}");

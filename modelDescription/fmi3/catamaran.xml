@@ -50,11 +50,11 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
-    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
-    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
-    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
-    <Category name="logCalls" description="every fmi3 function call"/>
+    <Category name="logStatusWarning" description="messages with status Warning"/>
+    <Category name="logStatusDiscard" description="messages with status Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status Fatal (always reported)"/>
+    <Category name="logCalls" description="every function call, with its arguments and results"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="30" stepSize="0.05"/>
   <ModelVariables>
@@ -132,9 +132,23 @@
     <Float64 name="g" valueReference="71" description="gravitational acceleration" causality="parameter" variability="fixed" unit="m/s2" min="9" max="10.5" start="9.81"/>
     <Int32 name="stability_border" valueReference="72" description="the stability border of sec. 3.3 (output trim_limit): 1 = Savitsky&apos;s porpoising limit for one sponson (deadrise, Lambda b beam, Lambda of the weight, against the water speed); 0 = the three-point table trim_limit_*" causality="parameter" variability="fixed" min="0" max="1" start="1"/>
     <Float64 name="trim_limit_speeds" valueReference="73" description="the stability border&apos;s table: the speeds of its three points (trim_limit_speed_1 ... _3)" causality="parameter" variability="fixed" unit="m/s" displayUnit="kn" min="0" max="100" start="15.433333333333334 30.866666666666667 59.16111111111112">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="trim_limit_speed_1"/>
+          <Element name="trim_limit_speed_2"/>
+          <Element name="trim_limit_speed_3"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="3"/>
     </Float64>
     <Float64 name="trim_limits" valueReference="74" description="the stability border&apos;s table: the largest stable trim at each speed of trim_limit_speeds (trim_limit_1 ... _3)" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="0" max="0.5" start="0.2617993877991494 0.05323254218582705 0.04537856055185257">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="trim_limit_1"/>
+          <Element name="trim_limit_2"/>
+          <Element name="trim_limit_3"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="3"/>
     </Float64>
     <Float64 name="speed_start" valueReference="79" description="speed at the start; heave and trim start in their quasi-static equilibrium at it (0: from rest)" causality="parameter" variability="fixed" unit="m/s" displayUnit="kn" min="0" max="70" start="0"/>

@@ -67,11 +67,11 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
-    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
-    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
-    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
-    <Category name="logCalls" description="every fmi3 function call"/>
+    <Category name="logStatusWarning" description="messages with status Warning"/>
+    <Category name="logStatusDiscard" description="messages with status Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status Fatal (always reported)"/>
+    <Category name="logCalls" description="every function call, with its arguments and results"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="720" stepSize="0.1"/>
   <ModelVariables>
@@ -139,9 +139,53 @@
     <Float64 name="trim_delta_canard" valueReference="61" description="canard deflection of the equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="trim_residual" valueReference="62" description="the equilibrium&apos;s largest acceleration made dimensionless: each linear acceleration (body and yoke, m/s2) divided by g = 9.80665 m/s2, each angular acceleration (rad/s2) by g / L with L = 1 m x froude_scale (the rotor diameter), the largest of them; the same at every Froude scale. The equilibrium is accepted when the largest acceleration in SI is below 1e-4 m/s2 or rad/s2, the paper&apos;s criterion (about 1e-5 here)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1"/>
     <Float64 name="eig_re" valueReference="63" description="real parts of the 18 eigenvalues of the system linearised at the equilibrium (eq. 29), most negative first; 0 without trim_start" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="eig_re[1]"/>
+          <Element name="eig_re[2]"/>
+          <Element name="eig_re[3]"/>
+          <Element name="eig_re[4]"/>
+          <Element name="eig_re[5]"/>
+          <Element name="eig_re[6]"/>
+          <Element name="eig_re[7]"/>
+          <Element name="eig_re[8]"/>
+          <Element name="eig_re[9]"/>
+          <Element name="eig_re[10]"/>
+          <Element name="eig_re[11]"/>
+          <Element name="eig_re[12]"/>
+          <Element name="eig_re[13]"/>
+          <Element name="eig_re[14]"/>
+          <Element name="eig_re[15]"/>
+          <Element name="eig_re[16]"/>
+          <Element name="eig_re[17]"/>
+          <Element name="eig_re[18]"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="18"/>
     </Float64>
     <Float64 name="eig_im" valueReference="81" description="imaginary parts of the 18 eigenvalues, in the order of eig_re (conjugate pairs adjacent, positive part first)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad/s">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="eig_im[1]"/>
+          <Element name="eig_im[2]"/>
+          <Element name="eig_im[3]"/>
+          <Element name="eig_im[4]"/>
+          <Element name="eig_im[5]"/>
+          <Element name="eig_im[6]"/>
+          <Element name="eig_im[7]"/>
+          <Element name="eig_im[8]"/>
+          <Element name="eig_im[9]"/>
+          <Element name="eig_im[10]"/>
+          <Element name="eig_im[11]"/>
+          <Element name="eig_im[12]"/>
+          <Element name="eig_im[13]"/>
+          <Element name="eig_im[14]"/>
+          <Element name="eig_im[15]"/>
+          <Element name="eig_im[16]"/>
+          <Element name="eig_im[17]"/>
+          <Element name="eig_im[18]"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="18"/>
     </Float64>
     <Float64 name="froude_scale" valueReference="99" description="geometric scale relative to the 1/30 model: 1 = the paper&apos;s model, 30 = full size; every parameter and table is scaled by Froude similarity (lengths x s, masses x s^3, times and velocities x sqrt(s)); inputs, outputs and the start height are then at that scale" causality="parameter" variability="fixed" unit="1" min="0.01" max="1000" start="1"/>

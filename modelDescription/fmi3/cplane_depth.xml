@@ -39,11 +39,11 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
-    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
-    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
-    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
-    <Category name="logCalls" description="every fmi3 function call"/>
+    <Category name="logStatusWarning" description="messages with status Warning"/>
+    <Category name="logStatusDiscard" description="messages with status Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status Fatal (always reported)"/>
+    <Category name="logCalls" description="every function call, with its arguments and results"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="720" stepSize="0.1"/>
   <ModelVariables>

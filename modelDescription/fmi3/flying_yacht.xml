@@ -58,15 +58,25 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
-    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
-    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
-    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
-    <Category name="logCalls" description="every fmi3 function call"/>
+    <Category name="logStatusWarning" description="messages with status Warning"/>
+    <Category name="logStatusDiscard" description="messages with status Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status Fatal (always reported)"/>
+    <Category name="logCalls" description="every function call, with its arguments and results"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.0025"/>
   <ModelVariables>
     <Float64 name="appendage_force" valueReference="0" description="the six appendage force commands: foils 1 to 4, rudders 1 and 2 (f_foil1 ... f_rud2)" causality="input" variability="continuous" unit="N" start="0 0 0 0 0 0">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="f_foil1"/>
+          <Element name="f_foil2"/>
+          <Element name="f_foil3"/>
+          <Element name="f_foil4"/>
+          <Element name="f_rud1"/>
+          <Element name="f_rud2"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="6"/>
     </Float64>
     <Float64 name="thrust" valueReference="6" description="total propeller thrust, split equally between the two propellers fixed to the rudders (eq. 4); used when thrust_mode = 0" causality="input" variability="continuous" unit="N" min="-1000000" max="1000000" start="0"/>
@@ -236,6 +246,16 @@
     <Float64 name="r" valueReference="170" description="yaw rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="speed" valueReference="171" description="speed over ground |V|" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="kn"/>
     <Float64 name="appendage_deflection" valueReference="172" description="the six appendage deflections: foils 1 to 4, rudders 1 and 2 (delta_foil1 ... delta_rud2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="delta_foil1"/>
+          <Element name="delta_foil2"/>
+          <Element name="delta_foil3"/>
+          <Element name="delta_foil4"/>
+          <Element name="delta_rud1"/>
+          <Element name="delta_rud2"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="6"/>
     </Float64>
     <Float64 name="resistance" valueReference="178" description="total hydrodynamic resistance: minus the hydrodynamic force (7) along the velocity" causality="output" variability="continuous" initial="calculated" unit="N"/>

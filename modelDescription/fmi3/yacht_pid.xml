@@ -55,11 +55,11 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="what the model reports as it runs (initialisation results, surfacing, stall)"/>
-    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be computed)"/>
-    <Category name="logStatusError" description="messages with status fmi3Error (always reported): the call, the variable, what was expected"/>
-    <Category name="logStatusFatal" description="messages with status fmi3Fatal (always reported)"/>
-    <Category name="logCalls" description="every fmi3 function call"/>
+    <Category name="logStatusWarning" description="messages with status Warning"/>
+    <Category name="logStatusDiscard" description="messages with status Discard (a step that could not be computed)"/>
+    <Category name="logStatusError" description="messages with status Error (always reported): the call, the variable, what was expected"/>
+    <Category name="logStatusFatal" description="messages with status Fatal (always reported)"/>
+    <Category name="logCalls" description="every function call, with its arguments and results"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.0025"/>
   <ModelVariables>
@@ -72,6 +72,16 @@
     <Float64 name="psi_desired" valueReference="6" description="desired yaw angle (X_d); paper calm-water target 0" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="z_e_desired" valueReference="7" description="desired zE (X_d); paper calm-water target -1.20 m" causality="input" variability="continuous" unit="m" start="-1.2"/>
     <Float64 name="appendage_force" valueReference="8" description="the six appendage force commands: foils 1 to 4, rudders 1 and 2 (f_foil1 ... f_rud2)" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Annotations>
+        <Annotation type="org.marine_fmus.elements">
+          <Element name="f_foil1"/>
+          <Element name="f_foil2"/>
+          <Element name="f_foil3"/>
+          <Element name="f_foil4"/>
+          <Element name="f_rud1"/>
+          <Element name="f_rud2"/>
+        </Annotation>
+      </Annotations>
       <Dimension start="6"/>
     </Float64>
     <Float64 name="error_phi" valueReference="14" description="control error phi - phi_desired (the derivative of integral_phi)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" derivative="38"/>

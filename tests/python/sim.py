@@ -4,7 +4,7 @@ FMU by hand (closed loops, inputs that change every step).
 Either standard: `MARINE_FMI=3` in the environment (or `standard="3"`) drives the FMI 3.0 archive
 of dist/fmi3/ instead of the FMI 2.0 one, with the same variable names: an element of an FMI 3.0
 array is addressed by its FMI 2.0 name (`f_foil1`, `eig_re[3]`), which each array lists in its
-`org.marine_fmus.elements` annotation."""
+`org.marine_fmus.elements` annotation (`<Element name="f_foil1"/>` ...)."""
 
 import os
 import zipfile
@@ -37,7 +37,7 @@ def array_elements(path):
     for v in root.find("ModelVariables"):
         for a in v.iter("Annotation"):
             if a.get("type") == ELEMENTS:
-                out[v.get("name")] = a.text.split()
+                out[v.get("name")] = [e.get("name") for e in a.iter("Element")]
     return out
 
 

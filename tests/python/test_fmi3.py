@@ -1,6 +1,6 @@
 """The FMI 3.0 archives (dist/fmi3/) simulated by fmpy, against their FMI 2.0 siblings (dist/): every
 model's default experiment in co-simulation equal to the bit (arrays compared element by element with
-the FMI 2.0 scalars they group), model exchange under CVode against FMI 2.0's model exchange, the
+the FMI 2.0 scalars they group), model exchange under CVode equal to FMI 2.0's model exchange, the
 yacht's closed loop stepped by hand through both standards, and the misuse fmpy's FMI 3.0 API lets a
 host commit answered with an error and a message. The paper scenarios through FMI 3.0 are rerun by
 test_validation_pages.py (MARINE_FMI=3)."""
@@ -61,19 +61,18 @@ def test_co_simulation_equals_fmi2_to_the_bit(identifier):
 
 
 @pytest.mark.parametrize("identifier", ["yacht_pid", "cplane_depth", "catamaran", "flying_yacht"])
-def test_model_exchange_under_cvode_agrees_with_fmi2s(identifier):
+def test_model_exchange_under_cvode_equals_fmi2s(identifier):
     p2, p3 = fmu_path(identifier, "2"), fmi3_or_skip(identifier)
     stop = {"catamaran": 10.0, "flying_yacht": 2.0}.get(identifier)
     kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6, stop_time=stop)
     r2 = simulate_fmu(p2, output=outputs_of(p2), **kw)
     r3 = simulate_fmu(p3, output=outputs_of(p3), **kw)
     c2, c3 = columns(r2, p2), columns(r3, p3)
-    worst = max(
-        float(np.max(np.abs(c2[n] - c3[n])) / max(1.0, float(np.max(np.abs(c2[n]))))) for n in c2
-    )
-    # The same derivatives to the bit (tests/fmi3.rs); fmpy's two ME loops may differ in how they
-    # step to the output points, not in the model.
-    assert worst < 1e-9, worst
+    # The same derivatives to the bit (tests/fmi3.rs), and fmpy's FMI 2.0 and 3.0 ME loops call
+    # CVode alike: the same numbers (measured: identical on all four).
+    assert set(c2) == set(c3)
+    for name in c2:
+        assert np.array_equal(bits(c2[name]), bits(c3[name])), (identifier, name)
 
 
 def test_the_closed_loop_stepped_by_hand_is_the_same_in_both_standards():
@@ -110,17 +109,21 @@ def test_misuse_through_fmpys_fmi3_api_is_answered_with_an_error_and_a_message(t
                     instanceName="misuse")
     fmu.instantiate(logMessage=recorder.log_message, loggingOn=True)
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    with pytest.raises(FMICallException):
-        fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
-    assert "not allowed in state Instantiated; expected StepMode" in recorder.records[-1][2]
+
+    def refused(call, text):
+        recorder.clear()
+        with pytest.raises(FMICallException):
+            call()
+        errors = [m for status, category, m in recorder.snapshot() if status == 3]
+        assert any(text in m for m in errors), errors
+
+    refused(lambda: fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1),
+            "not allowed in state Instantiated; expected StepMode")
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    with pytest.raises(FMICallException):
-        fmu.setFloat64([vr["theta"]], [float("nan")])
-    assert "theta" in recorder.records[-1][2]
-    with pytest.raises(FMICallException):
-        fmu.getFloat64([vr["appendage_force"]], 5)
-    assert "nValues = 5" in recorder.records[-1][2]
+    refused(lambda: fmu.setFloat64([vr["theta"]], [float("nan")]), "theta")
+    refused(lambda: fmu.getFloat64([vr["appendage_force"]], 5), "nValues = 5")
+    refused(lambda: fmu.getUInt64([vr["kp"]]), "is kp of type Float64, not UInt64")
     forces = fmu.getFloat64([vr["appendage_force"]], 6)
     assert len(forces) == 6
     fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
