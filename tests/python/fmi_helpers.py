@@ -533,3 +533,11 @@ def run_scenario(
     finally:
         if own:
             s.close()
+
+
+def fmi3_function_names() -> list[str]:
+    """Every function of FMI 3.0, as fmpy's copy of fmi3Functions.h declares them (75)."""
+    import re
+
+    header = Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h"
+    return sorted(set(re.findall(r"\b(fmi3[A-Za-z0-9]+)TYPE\b", header.read_text())))

@@ -10,7 +10,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Slave
 
-from fmi_helpers import Recorder
+from fmi_helpers import Recorder, fmi3_function_names
 from sim import DIST, Slave, array_elements, fmu_path
 
 IDS = ["ocean", "yacht_pid", "cplane", "cplane_depth", "catamaran", "flying_yacht"]
@@ -46,6 +46,19 @@ def columns(result, path):
 def outputs_of(path):
     md = read_model_description(path)
     return [v.name for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Float64")]
+
+
+@pytest.mark.parametrize("identifier", IDS)
+def test_every_fmi3_function_is_exported(identifier, tmp_path):
+    from fmpy import extract
+
+    path = fmi3_or_skip(identifier)
+    fmu = FMU3Slave(guid=read_model_description(path).guid, unzipDirectory=extract(path, tmp_path),
+                    modelIdentifier=identifier, instanceName="exports")
+    names = fmi3_function_names()
+    assert len(names) == 75
+    assert [f for f in names if not hasattr(fmu.dll, f)] == []
+    assert fmu.getVersion() == "3.0"
 
 
 @pytest.mark.parametrize("identifier", IDS)

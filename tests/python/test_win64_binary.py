@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from fmi_helpers import fmi3_function_names
 from test_fmi_misuse import ALL_FMI2_FUNCTIONS
 
 OBJDUMP = "x86_64-w64-mingw32-objdump"
@@ -101,10 +102,11 @@ def test_win64_binary_imports_only_what_windows_ships(fmu: Path, tmp_path: Path)
     assert non_system_imports(dll) == [], f"{dll.name} imports {imports}"
 
 
-def test_win64_binary_exports_every_fmi2_function_by_its_plain_name(fmu: Path, tmp_path: Path):
+def test_win64_binary_exports_every_fmi2_and_fmi3_function_by_its_plain_name(fmu: Path, tmp_path: Path):
+    # One library serves both standards: the FMI 2.0 and the FMI 3.0 archive carry the same DLL.
     dll = win64_dll(fmu, tmp_path)
     exports = pe_exports(dll)
-    assert sorted(exports) == sorted(ALL_FMI2_FUNCTIONS), f"{dll.name} exports {exports}"
+    assert sorted(exports) == sorted(ALL_FMI2_FUNCTIONS + fmi3_function_names()), f"{dll.name} exports {exports}"
 
 
 def pe_timestamp(dll: Path) -> int:
