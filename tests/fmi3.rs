@@ -464,20 +464,13 @@ fn misuse_is_refused_in_fmi3_words_and_changes_nothing() {
         &before,
     );
     assert!(s.is_null());
-    // Out of range, through a parameter with bounds.
-    let range = i
-        .table()
-        .iter()
-        .position(|v| v.min.is_some() && v.causality == Causality::Input)
-        .map(|p| p as u32);
-    if let Some(vr) = range {
-        let low = [i.table()[vr as usize].min.unwrap() - 1.0];
-        i.refused(
-            fmi3SetFloat64(i.c, &vr, 1, low.as_ptr(), 1),
-            "below its minimum",
-            &before,
-        );
-    }
+    // Out of range: kp, a tunable parameter with minimum 0.
+    let below = [-1.0];
+    i.refused(
+        fmi3SetFloat64(i.c, &kp, 1, below.as_ptr(), 1),
+        "kp = -1: below its minimum 0",
+        &before,
+    );
     assert_eq!(i.step(0.0, 0.5), OK, "{}", i.last());
 }
 
