@@ -23,7 +23,7 @@ use std::path::PathBuf;
 /// What an instance pointer (fmi2Component, fmi3Instance) points to. The magic number, first in a
 /// C layout, catches pointers that are not (or no longer) ours before they are used as an instance.
 #[repr(C)]
-pub struct Slot {
+pub(crate) struct Slot {
     magic: u64,
     pub instance: Instance,
     /// Keeps the strings handed out by the string getters alive until the next call.
@@ -36,7 +36,7 @@ const SLOT_MAGIC: u64 = 0x464d_4953_534c_4f54; // "FMISSLOT"
 const STATE_MAGIC: u64 = 0x464d_4953_5354_4154; // "FMISSTAT"
 
 /// A new instance behind a pointer for the host.
-pub fn new_slot(instance: Instance) -> *mut c_void {
+pub(crate) fn new_slot(instance: Instance) -> *mut c_void {
     Box::into_raw(Box::new(Slot {
         magic: SLOT_MAGIC,
         instance,
@@ -56,7 +56,7 @@ struct StateBox {
 /// The one trampoline: checks the instance pointer, logs the call with `args` (built only when
 /// `logCalls` is on), refuses it unless the table allows it in the instance's state, runs `body`
 /// with the safe instance, logs the returned status, and makes sure no panic leaves the function.
-pub fn enter(
+pub(crate) fn enter(
     c: *mut c_void,
     call: &Call,
     args: impl FnOnce() -> String,
@@ -115,7 +115,7 @@ fn slot_of<'a>(c: *mut c_void) -> Option<&'a mut Slot> {
 }
 
 /// A slice from a C array; `None` for a null pointer with a non-zero length.
-pub fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
+pub(crate) fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
     if n == 0 {
         return Some(&[]);
     }
@@ -127,7 +127,7 @@ pub fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
     Some(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-pub fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
+pub(crate) fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
     if n == 0 {
         return Some(&mut []);
     }
@@ -139,12 +139,12 @@ pub fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
 }
 
 /// The one element behind an out-pointer; `None` for null.
-pub fn out<'a, T>(p: *mut T) -> Option<&'a mut T> {
+pub(crate) fn out<'a, T>(p: *mut T) -> Option<&'a mut T> {
     slice_mut(p, 1).and_then(|s| s.first_mut())
 }
 
 /// A C string argument; `None` for null or non-UTF-8.
-pub fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+pub(crate) fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         return None;
     }
@@ -154,7 +154,7 @@ pub fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
 
 /// The strings of a C array of strings; `Err(i)` names the first null or non-UTF-8 one, `Err`
 /// with `None` a null array of non-zero length.
-pub fn c_strs(p: *const *const c_char, n: size_t) -> Result<Vec<String>, Option<usize>> {
+pub(crate) fn c_strs(p: *const *const c_char, n: size_t) -> Result<Vec<String>, Option<usize>> {
     let list = slice(p, n).ok_or(None)?;
     list.iter()
         .enumerate()
@@ -168,7 +168,7 @@ pub fn c_strs(p: *const *const c_char, n: size_t) -> Result<Vec<String>, Option<
 const SHOWN: usize = 8;
 
 /// `[a, b, c]`, or the first [`SHOWN`] and the count.
-pub fn brief(items: impl ExactSizeIterator<Item = String>) -> String {
+pub(crate) fn brief(items: impl ExactSizeIterator<Item = String>) -> String {
     let n = items.len();
     let shown: Vec<String> = items.take(SHOWN).collect();
     if n > SHOWN {
@@ -179,14 +179,14 @@ pub fn brief(items: impl ExactSizeIterator<Item = String>) -> String {
 }
 
 /// A host array for the log: its elements, or `null`.
-pub fn shown<T: std::fmt::Display>(p: *const T, n: size_t) -> String {
+pub(crate) fn shown<T: std::fmt::Display>(p: *const T, n: size_t) -> String {
     match slice(p, n) {
         Some(xs) => brief(xs.iter().map(|x| x.to_string())),
         None => "null".into(),
     }
 }
 
-pub fn shown_strings(p: *const *const c_char, n: size_t) -> String {
+pub(crate) fn shown_strings(p: *const *const c_char, n: size_t) -> String {
     match slice(p, n) {
         Some(xs) => brief(xs.iter().map(|&s| match c_str(s) {
             Some(t) => format!("{t:?}"),
@@ -196,7 +196,7 @@ pub fn shown_strings(p: *const *const c_char, n: size_t) -> String {
     }
 }
 
-pub fn value_text(v: &Value) -> String {
+pub(crate) fn value_text(v: &Value) -> String {
     match v {
         Value::Real(x) => x.to_string(),
         Value::Integer(i) => i.to_string(),
@@ -206,7 +206,7 @@ pub fn value_text(v: &Value) -> String {
 }
 
 /// A string value for the host: kept alive in the slot until the next call.
-pub fn hand_out(s: &mut Slot, text: String) -> *const c_char {
+pub(crate) fn hand_out(s: &mut Slot, text: String) -> *const c_char {
     let owned = CString::new(text.replace('\0', " ")).expect("NULs removed");
     let p = owned.as_ptr();
     s.strings.push(owned); // the heap buffer does not move with the CString
@@ -216,7 +216,7 @@ pub fn hand_out(s: &mut Slot, text: String) -> *const c_char {
 // ---- instantiation ---------------------------------------------------------------------------------
 
 /// What an instantiate function read from its arguments, before the model is made.
-pub struct Request<'a> {
+pub(crate) struct Request<'a> {
     pub standard: Standard,
     /// The C function's name, for the messages.
     pub call: &'static str,
@@ -231,7 +231,7 @@ pub struct Request<'a> {
 
 /// Finds the model by its GUID or token and makes the instance; null, with the reason logged, when
 /// the name or the token is missing or the model cannot be made.
-pub fn instantiate(r: Request) -> *mut c_void {
+pub(crate) fn instantiate(r: Request) -> *mut c_void {
     let fail = |logger: &Logger, msg: String| {
         logger(Status::Error, Category::Error.name(), &format!("{}: {msg}", r.call));
         std::ptr::null_mut()
@@ -240,7 +240,8 @@ pub fn instantiate(r: Request) -> *mut c_void {
         Some(n) if !n.is_empty() => n,
         _ => return fail(&r.logger, "instanceName is null or empty: expected a name".into()),
     };
-    let (what, noun, lookup): (&str, &str, fn(&str) -> Option<&'static Entry>) = match r.standard {
+    type Lookup = fn(&str) -> Option<&'static Entry>;
+    let (what, noun, lookup): (&str, &str, Lookup) = match r.standard {
         Standard::Fmi2 => ("fmuGUID", "GUID", registry::by_guid),
         Standard::Fmi3 => ("instantiationToken", "instantiation token", registry::by_token),
     };
@@ -272,7 +273,7 @@ pub fn instantiate(r: Request) -> *mut c_void {
 
 /// Frees an instance: the trampoline checks the pointer and the state and clears the magic; the
 /// Slot is freed after it returns, since it logs the call's end through the instance.
-pub fn free_instance(c: *mut c_void, call: &Call) {
+pub(crate) fn free_instance(c: *mut c_void, call: &Call) {
     let cleared = enter(c, call, String::new, |s| {
         s.magic = 0;
         Status::Ok
@@ -287,7 +288,13 @@ pub fn free_instance(c: *mut c_void, call: &Call) {
     }
 }
 
-pub fn set_debug_logging(c: *mut c_void, call: &Call, on: bool, n: size_t, categories: *const *const c_char) -> Status {
+pub(crate) fn set_debug_logging(
+    c: *mut c_void,
+    call: &Call,
+    on: bool,
+    n: size_t,
+    categories: *const *const c_char,
+) -> Status {
     let args = || format!("loggingOn = {on}, categories = {}", shown_strings(categories, n));
     enter(c, call, args, |s| match c_strs(categories, n) {
         Ok(names) => s.instance.set_debug_logging(call.name, on, &names),
@@ -301,7 +308,7 @@ pub fn set_debug_logging(c: *mut c_void, call: &Call, on: bool, n: size_t, categ
 /// The shared body of the getters: `write` copies each value into the host's array. `n_values`
 /// is FMI 3.0's count of values (arrays count their elements); FMI 2.0 passes `vr.len()`.
 #[allow(clippy::too_many_arguments)]
-pub fn get_values<T>(
+pub(crate) fn get_values<T>(
     c: *mut c_void,
     call: &Call,
     ty: VarType,
@@ -338,7 +345,7 @@ pub fn get_values<T>(
 
 /// The shared body of the setters: `read` turns each host value into a [`Value`] (also to show
 /// the values for `logCalls`).
-pub fn set_values<T: Copy>(
+pub(crate) fn set_values<T: Copy>(
     c: *mut c_void,
     call: &Call,
     ty: VarType,
@@ -375,7 +382,7 @@ pub fn set_values<T: Copy>(
 }
 
 /// The shared body of the getters of a state-sized (or indicator-sized) array of Float64.
-pub fn get_array(
+pub(crate) fn get_array(
     c: *mut c_void,
     call: &Call,
     out: *mut f64,
@@ -429,7 +436,7 @@ fn put_state(target: &mut *mut c_void, bytes: Vec<u8>) {
     }
 }
 
-pub fn get_fmu_state(c: *mut c_void, call: &Call, state: *mut *mut c_void) -> Status {
+pub(crate) fn get_fmu_state(c: *mut c_void, call: &Call, state: *mut *mut c_void) -> Status {
     enter(
         c,
         call,
@@ -446,7 +453,7 @@ pub fn get_fmu_state(c: *mut c_void, call: &Call, state: *mut *mut c_void) -> St
     )
 }
 
-pub fn set_fmu_state(c: *mut c_void, call: &Call, state: *mut c_void) -> Status {
+pub(crate) fn set_fmu_state(c: *mut c_void, call: &Call, state: *mut c_void) -> Status {
     enter(
         c,
         call,
@@ -460,7 +467,7 @@ pub fn set_fmu_state(c: *mut c_void, call: &Call, state: *mut c_void) -> Status 
     )
 }
 
-pub fn free_fmu_state(c: *mut c_void, call: &Call, state: *mut *mut c_void) -> Status {
+pub(crate) fn free_fmu_state(c: *mut c_void, call: &Call, state: *mut *mut c_void) -> Status {
     enter(
         c,
         call,
@@ -489,7 +496,7 @@ pub fn free_fmu_state(c: *mut c_void, call: &Call, state: *mut *mut c_void) -> S
     )
 }
 
-pub fn serialized_size(c: *mut c_void, call: &Call, state: *mut c_void, size: *mut size_t) -> Status {
+pub(crate) fn serialized_size(c: *mut c_void, call: &Call, state: *mut c_void, size: *mut size_t) -> Status {
     enter(
         c,
         call,
@@ -509,7 +516,7 @@ pub fn serialized_size(c: *mut c_void, call: &Call, state: *mut c_void, size: *m
     )
 }
 
-pub fn serialize(c: *mut c_void, call: &Call, state: *mut c_void, bytes: *mut u8, size: size_t) -> Status {
+pub(crate) fn serialize(c: *mut c_void, call: &Call, state: *mut c_void, bytes: *mut u8, size: size_t) -> Status {
     enter(
         c,
         call,
@@ -535,7 +542,13 @@ pub fn serialize(c: *mut c_void, call: &Call, state: *mut c_void, bytes: *mut u8
     )
 }
 
-pub fn deserialize(c: *mut c_void, call: &Call, bytes: *const u8, size: size_t, state: *mut *mut c_void) -> Status {
+pub(crate) fn deserialize(
+    c: *mut c_void,
+    call: &Call,
+    bytes: *const u8,
+    size: size_t,
+    state: *mut *mut c_void,
+) -> Status {
     enter(
         c,
         call,

@@ -7,7 +7,7 @@
 //! what a ship is; the models know nothing of this module.
 
 #[allow(unsafe_code)] // the trampoline and the pointer checks; see ffi.rs
-pub mod ffi;
+pub(crate) mod ffi;
 pub mod instance;
 pub mod machine;
 pub mod state;
