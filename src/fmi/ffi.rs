@@ -99,19 +99,24 @@ pub(crate) fn enter(
     status
 }
 
+/// What a pointer we handed out points to: a `Box<T>` of a `#[repr(C)]` T whose first field is
+/// `magic`; `None` for null, or a pointer whose first word is not `magic` (foreign or freed).
+fn ours<'a, T>(p: *mut c_void, magic: u64) -> Option<&'a mut T> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null pointers of ours are Box<T> with the magic first; the magic is read alone
+    // before the pointer is taken as a T: a best-effort guard against foreign or freed pointers.
+    if unsafe { (p as *const u64).read_unaligned() } != magic {
+        return None;
+    }
+    // SAFETY: the magic says this is our T; FMI forbids concurrent calls on one instance, and the
+    // host hands an FMU state to one call at a time, so this is the only reference while it runs.
+    Some(unsafe { &mut *(p as *mut T) })
+}
+
 fn slot_of<'a>(c: *mut c_void) -> Option<&'a mut Slot> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: a non-null instance pointer comes from an instantiate function (a Box<Slot>, magic
-    // first). The magic is read alone before the pointer is taken as a Slot: a best-effort guard
-    // against foreign or freed pointers.
-    if unsafe { (c as *const u64).read_unaligned() } != SLOT_MAGIC {
-        return None;
-    }
-    // SAFETY: the magic says this is our Slot; FMI forbids concurrent calls on one instance, so
-    // this is the only reference while the call runs.
-    Some(unsafe { &mut *(c as *mut Slot) })
+    ours(c, SLOT_MAGIC)
 }
 
 /// A slice from a C array; `None` for a null pointer with a non-zero length.
@@ -410,16 +415,7 @@ pub(crate) fn get_array(
 
 /// The snapshot behind an FMU-state pointer, if it is one of ours.
 fn state_of<'a>(p: *mut c_void) -> Option<&'a mut StateBox> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null FMU states come from `get_fmu_state`/`deserialize` (Box<StateBox>, magic
-    // first); the magic is read alone first, to refuse foreign or freed pointers.
-    if unsafe { (p as *const u64).read_unaligned() } != STATE_MAGIC {
-        return None;
-    }
-    // SAFETY: the magic says this is our StateBox, owned by the host between calls.
-    Some(unsafe { &mut *(p as *mut StateBox) })
+    ours(p, STATE_MAGIC)
 }
 
 /// Stores `bytes` in the host's FMU state `target`: into the state it points to if that is one of

@@ -189,6 +189,26 @@ struct Common {
     log_message: fmi3LogMessageCallback,
 }
 
+impl Common {
+    fn new(
+        name: fmi3String,
+        token: fmi3String,
+        resource_path: fmi3String,
+        logging_on: bool,
+        environment: fmi3InstanceEnvironment,
+        log_message: fmi3LogMessageCallback,
+    ) -> Common {
+        Common {
+            name,
+            token,
+            resource_path,
+            logging_on,
+            environment,
+            log_message,
+        }
+    }
+}
+
 fn logger_of(c: &Common) -> Logger {
     match c.log_message {
         Some(callback) => {
@@ -240,14 +260,14 @@ pub extern "C" fn fmi3InstantiateModelExchange(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    let common = Common {
-        name: instanceName,
-        token: instantiationToken,
-        resource_path: resourcePath,
-        logging_on: loggingOn,
-        environment: instanceEnvironment,
-        log_message: logMessage,
-    };
+    let common = Common::new(
+        instanceName,
+        instantiationToken,
+        resourcePath,
+        loggingOn,
+        instanceEnvironment,
+        logMessage,
+    );
     catch_unwind(|| instantiate("fmi3InstantiateModelExchange", Interface::ModelExchange, common, None))
         .unwrap_or(std::ptr::null_mut())
 }
@@ -268,14 +288,14 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: fmi3LogMessageCallback,
     _intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    let common = Common {
-        name: instanceName,
-        token: instantiationToken,
-        resource_path: resourcePath,
-        logging_on: loggingOn,
-        environment: instanceEnvironment,
-        log_message: logMessage,
-    };
+    let common = Common::new(
+        instanceName,
+        instantiationToken,
+        resourcePath,
+        loggingOn,
+        instanceEnvironment,
+        logMessage,
+    );
     // Early return is allowed but never used (every step completes); intermediate updates are not
     // provided (providesIntermediateUpdate="false"), so the callback and its variables are unused.
     let refusal = eventModeUsed.then(|| {

@@ -207,14 +207,14 @@ pub extern "C" fn fmi3InstantiateScheduledExecution(
     _lockPreemption: fmi3PreemptionCallback,
     _unlockPreemption: fmi3PreemptionCallback,
 ) -> fmi3Instance {
-    let common = Common {
-        name: instanceName,
-        token: instantiationToken,
-        resource_path: resourcePath,
-        logging_on: loggingOn,
-        environment: instanceEnvironment,
-        log_message: logMessage,
-    };
+    let common = Common::new(
+        instanceName,
+        instantiationToken,
+        resourcePath,
+        loggingOn,
+        instanceEnvironment,
+        logMessage,
+    );
     std::panic::catch_unwind(|| {
         let text = "this FMU provides Model Exchange and Co-Simulation, not Scheduled Execution";
         refuse_instantiation(&logger_of(&common), "fmi3InstantiateScheduledExecution", text)
