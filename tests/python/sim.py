@@ -116,6 +116,12 @@ class Slave:
             out.append(self._accessor(v, "get")([v.valueReference])[0])
         return out[0] if len(out) == 1 else out
 
+    def reals(self, names):
+        """A plan to get or set these Real variables together, one call each way (FMI 3.0: an
+        array once, however many of its elements are named): for loops that exchange values every
+        step."""
+        return Reals(self, names)
+
     def step(self, h):
         self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
         self.time += h
@@ -144,3 +150,50 @@ def _typed(v, text):
 
 def _quiet(instanceEnvironment, status, category, message):
     """FMI 3.0 log messages, dropped (fmpy's default prints them)."""
+
+
+class Reals:
+    """Real variables of one Slave, addressed together (see Slave.reals)."""
+
+    def __init__(self, slave, names):
+        self.slave = slave
+        self.vrs, self.arrays, self.picks = [], [], []  # per vr: its array's name or None
+        offset, at = 0, {}
+        for name in names:
+            if name in slave.element:
+                v, k = slave.element[name]
+                if v.name not in at:
+                    at[v.name] = offset
+                    self.vrs.append(v.valueReference)
+                    self.arrays.append(v.name)
+                    offset += int(v.dimensions[0].start)
+                self.picks.append(at[v.name] + k)
+            else:
+                self.vrs.append(slave.vars[name].valueReference)
+                self.arrays.append(None)
+                self.picks.append(offset)
+                offset += 1
+        self.size = offset
+        fmu = slave.fmu
+        self._get, self._set = (fmu.getReal, fmu.setReal) if slave.standard == "2" else (fmu.getFloat64, fmu.setFloat64)
+
+    def get(self):
+        flat = self._get(self.vrs) if self.slave.standard == "2" else self._get(self.vrs, self.size)
+        return [flat[p] for p in self.picks]
+
+    def set(self, values):
+        # An array is set whole: the elements not named keep the values last set.
+        flat = []
+        for array in self.arrays:
+            flat.extend(self.slave.arrays[array] if array else [0.0])
+        for p, x in zip(self.picks, values):
+            flat[p] = x
+        offset = 0
+        for array in self.arrays:
+            if array:
+                n = len(self.slave.arrays[array])
+                self.slave.arrays[array] = flat[offset:offset + n]
+                offset += n
+            else:
+                offset += 1
+        self._set(self.vrs, flat)

@@ -51,24 +51,22 @@ def run(speed_kn, g_delta, target=CALM_TARGET, t_end=25.0, steps=10000, yacht_pa
     yacht = Slave("flying_yacht", parameters=params)
     pid = Slave("yacht_pid", parameters={"g_delta": g_delta})
     pid.set(phi_desired=target[0], theta_desired=target[1], psi_desired=target[2], z_e_desired=target[3])
-    vr_m = [yacht.vars[n].valueReference for n in MEASURED]
-    vr_pid_in = [pid.vars[n].valueReference for n in MEASURED]
-    vr_f = [pid.vars[n].valueReference for n in FORCES]
-    vr_yf = [yacht.vars[n].valueReference for n in FORCES]
-    vr_out = [yacht.vars[n].valueReference for n in OUTPUTS]
+    # One call per exchange (sim.Slave.reals), in either standard.
+    measured, pid_in = yacht.reals(MEASURED), pid.reals(MEASURED)
+    pid_forces, yacht_forces, outputs = pid.reals(FORCES), yacht.reals(FORCES), yacht.reals(OUTPUTS)
     rows, forces = [], []
     t = 0.0
     t_master = t_pid = t_yacht = 0.0
     try:
         for k in range(steps + 1):
             c0 = time.perf_counter()
-            m = yacht.fmu.getReal(vr_m)
-            pid.fmu.setReal(vr_pid_in, m)
-            f = pid.fmu.getReal(vr_f)
-            yacht.fmu.setReal(vr_yf, f)
+            m = measured.get()
+            pid_in.set(m)
+            f = pid_forces.get()
+            yacht_forces.set(f)
             c1 = time.perf_counter()
             if k % record_every == 0 or k == steps:
-                rows.append([t, *yacht.fmu.getReal(vr_out)])
+                rows.append([t, *outputs.get()])
                 forces.append(f)
             if k == steps:
                 break
