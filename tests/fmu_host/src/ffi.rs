@@ -1,6 +1,7 @@
-//! The host's only unsafe code: loading the FMU's binary (LoadLibraryW/GetProcAddress on Windows,
-//! dlopen/dlsym on Linux), the FMI 2.0 C types (fmi2TypesPlatform.h, fmi2FunctionTypes.h), and
-//! one safe method per fmi2 call used, which passes only pointers to live Rust values.
+//! The host's unsafe code, with src/ffi3.rs: loading the FMU's binary (LoadLibraryW/GetProcAddress on
+//! Windows, dlopen/dlsym on Linux) and the logger's message store, which both standards share; the
+//! FMI 2.0 C types (fmi2TypesPlatform.h, fmi2FunctionTypes.h), and one safe method per fmi2 call
+//! used, which passes only pointers to live Rust values.
 #![allow(non_camel_case_types)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
@@ -61,8 +62,32 @@ struct CallbackFunctions {
     component_environment: *mut c_void,
 }
 
-/// What the FMU logged: (status, category, message).
-pub type Messages = Mutex<Vec<(i32, String, String)>>;
+/// One thing the FMU logged: (status, category, message).
+pub type Message = (i32, String, String);
+/// What the FMU logged.
+pub type Messages = Mutex<Vec<Message>>;
+
+/// Keeps a logged message in the store `env` points to (either standard's logger).
+///
+/// # Safety
+/// `env` is the environment pointer the host passed at instantiation, a `Messages` inside a Box
+/// the instance owns, which outlives the FMU instance (freed first in Drop); `category` and
+/// `message` are null or NUL-terminated strings that live for the call (FMI 2.0 and 3.0 loggers).
+pub(crate) unsafe fn keep(env: *mut c_void, status: c_int, category: *const c_char, message: *const c_char) {
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            // SAFETY: non-null, NUL-terminated and alive for the call (the function's contract).
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    // SAFETY: env points to a live Messages (the function's contract).
+    let messages = unsafe { &*(env as *const Messages) };
+    if let Ok(mut m) = messages.lock() {
+        m.push((status, text(category), text(message)));
+    }
+}
 
 extern "C" fn record(
     env: *mut c_void,
@@ -71,20 +96,32 @@ extern "C" fn record(
     category: *const c_char,
     message: *const c_char,
 ) {
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings that live for the call (FMI 2.0 logger).
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    // SAFETY: env is the componentEnvironment we passed: a Messages inside the Box an Instance
-    // owns, which outlives the FMU instance (freed first in Drop).
-    let messages = unsafe { &*(env as *const Messages) };
-    if let Ok(mut m) = messages.lock() {
-        m.push((status, text(category), text(message)));
+    // SAFETY: env is the componentEnvironment we passed (a Messages the Instance owns); the FMI
+    // 2.0 logger's strings are NUL-terminated and live for the call.
+    unsafe { keep(env, status, category, message) }
+}
+
+/// A NUL-terminated string the FMU returned, copied; "(null)" for a null pointer.
+pub(crate) fn text(p: *const c_char) -> String {
+    if p.is_null() {
+        return "(null)".into();
     }
+    // SAFETY: FMI returns NUL-terminated strings that stay valid until the next call on the
+    // instance (or forever, for the version inquiries); copied at once.
+    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+}
+
+/// Loads `binary` and checks it exports every function of `names`; then looks symbols up by name.
+/// The library stays loaded for the life of the process (unloading a Rust library with
+/// thread-local destructors is not worth the risk in a test host). Err names the functions missing.
+pub(crate) fn load(binary: &Path, names: &[&str]) -> Result<impl Fn(&str) -> *mut c_void, String> {
+    let h = os::open(binary).map_err(|e| format!("{}: {e}", binary.display()))?;
+    let lookup = move |name: &str| -> *mut c_void { os::symbol(h, &CString::new(name).expect("no NUL")) };
+    let missing: Vec<&str> = names.iter().copied().filter(|f| lookup(f).is_null()).collect();
+    if !missing.is_empty() {
+        return Err(format!("{} does not export {}", binary.display(), missing.join(", ")));
+    }
+    Ok(lookup)
 }
 
 /// The loaded binary and the fmi2 functions the host calls, with their C types.
@@ -189,18 +226,11 @@ mod os {
 }
 
 impl Fmi2 {
-    /// Loads `binary` and looks up every fmi2 function. The library stays loaded for the life of
-    /// the process (unloading a Rust library with thread-local destructors is not worth the risk
-    /// in a test host). Err names the functions missing.
+    /// Loads `binary` and looks up every fmi2 function (see [`load`]).
     // Each transmute's target type is the struct field it initialises, the C type of the function.
     #[allow(clippy::missing_transmute_annotations)]
     pub fn load(binary: &Path) -> Result<Fmi2, String> {
-        let h = os::open(binary).map_err(|e| format!("{}: {e}", binary.display()))?;
-        let lookup = |name: &str| -> *mut c_void { os::symbol(h, &CString::new(name).expect("no NUL")) };
-        let missing: Vec<&str> = ALL_FUNCTIONS.iter().copied().filter(|f| lookup(f).is_null()).collect();
-        if !missing.is_empty() {
-            return Err(format!("{} does not export {}", binary.display(), missing.join(", ")));
-        }
+        let lookup = load(binary, &ALL_FUNCTIONS)?;
         macro_rules! f {
             ($name:literal) => {
                 // SAFETY: the symbol exists (checked above) and is the FMI 2.0 function of that
@@ -233,32 +263,19 @@ impl Fmi2 {
         })
     }
 
-    fn text(p: *const c_char) -> String {
-        if p.is_null() {
-            return "(null)".into();
-        }
-        // SAFETY: FMI returns static NUL-terminated strings from these two inquiries.
-        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-    }
-
     pub fn version(&self) -> String {
         // SAFETY: no arguments (fmi2GetVersionTYPE).
-        Self::text(unsafe { (self.get_version)() })
+        text(unsafe { (self.get_version)() })
     }
 
     pub fn types_platform(&self) -> String {
         // SAFETY: no arguments (fmi2GetTypesPlatformTYPE).
-        Self::text(unsafe { (self.get_types_platform)() })
+        text(unsafe { (self.get_types_platform)() })
     }
 
     /// fmi2Instantiate (co-simulation, not visible, logging off: errors are sent all the same).
     /// Err holds what the FMU logged when it returned null.
-    pub fn instantiate<'a>(
-        &'a self,
-        name: &str,
-        guid: &str,
-        resources: &str,
-    ) -> Result<Instance<'a>, Vec<(i32, String, String)>> {
+    pub fn instantiate<'a>(&'a self, name: &str, guid: &str, resources: &str) -> Result<Instance<'a>, Vec<Message>> {
         let messages: Box<Messages> = Box::default();
         let logger_fn = record as extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
         // SAFETY: the FMI logger is declared variadic; `record` takes exactly its fixed arguments,
@@ -306,7 +323,7 @@ pub struct FmuState(fmi2FMUstate);
 
 impl Instance<'_> {
     /// Takes what the FMU logged since the last call.
-    pub fn take_messages(&self) -> Vec<(i32, String, String)> {
+    pub fn take_messages(&self) -> Vec<Message> {
         self.messages
             .lock()
             .map(|mut m| std::mem::take(&mut *m))
@@ -370,7 +387,7 @@ impl Instance<'_> {
         // SAFETY: as in get_real; the strings returned stay valid until the next call on c, and
         // are copied before it.
         let s = unsafe { (self.fmi.get_string)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
-        (s, out.iter().map(|p| Fmi2::text(*p)).collect())
+        (s, out.iter().map(|p| text(*p)).collect())
     }
 
     pub fn get_state(&self) -> (i32, FmuState) {
