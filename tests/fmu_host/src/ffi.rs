@@ -350,9 +350,10 @@ impl Instance<'_> {
         unsafe { (self.fmi.terminate)(self.c) }
     }
 
+    /// fmi2DoStep with noSetFMUStatePriorToCurrentPoint = false (the host restores a state later).
     pub fn do_step(&self, t: f64, h: f64) -> i32 {
         // SAFETY: c is our live instance; the rest are numbers.
-        unsafe { (self.fmi.do_step)(self.c, t, h, 1) }
+        unsafe { (self.fmi.do_step)(self.c, t, h, 0) }
     }
 
     pub fn set_real(&self, vr: &[u32], values: &[f64]) -> i32 {
