@@ -1,13 +1,15 @@
-//! Memory stays flat over many cycles (issue 11): per FMU of the registry, 1e4 FMU state
-//! get/set/serialize/deserialize/free cycles and 1e3 instantiate/initialise/free cycles. The
-//! resident set size is read from /proc/self/statm after a warm-up and again at the end; one
-//! leaked state or instance per cycle would add megabytes. One test in its own binary, so no other
-//! test's allocations run beside it.
+//! Memory stays flat over many cycles (issue 11): per FMU of the registry and per standard, 1e4
+//! FMU state get/set/serialize/deserialize/free cycles and 1e3 instantiate/initialise/free cycles
+//! (FMI 3.0's alternate co-simulation and model exchange). The resident set size is read from
+//! /proc/self/statm after a warm-up and again at the end; one leaked state or instance per cycle
+//! would add megabytes. One test in its own binary, so no other test's allocations run beside it.
 
 #[path = "support/fmi_calls.rs"]
 mod fmi_calls;
 
+use fmi_calls::fmi3;
 use marine_fmus::fmi2::exports::*;
+use marine_fmus::fmi3::exports::*;
 use marine_fmus::registry::MODELS;
 use std::ffi::c_char;
 use std::time::Instant;
@@ -45,6 +47,44 @@ fn instance_cycle(model: usize) {
     fmi2FreeInstance(inst.c);
 }
 
+/// FMI 3.0's save / restore / serialize / deserialize / free cycle.
+fn state_cycle3(inst: &fmi3::Inst) {
+    let c = inst.c;
+    let mut s: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(fmi3GetFMUState(c, &mut s), 0);
+    assert_eq!(fmi3SetFMUState(c, s), 0);
+    let mut size = 0;
+    assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), 0);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size), 0);
+    let mut d: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(fmi3DeserializeFMUState(c, bytes.as_ptr(), size, &mut d), 0);
+    assert_eq!(fmi3SetFMUState(c, d), 0);
+    assert_eq!(fmi3FreeFMUState(c, &mut s), 0);
+    assert_eq!(fmi3FreeFMUState(c, &mut d), 0);
+}
+
+/// An FMI 3.0 instance made, initialised, advanced once and freed: co-simulation by a step, model
+/// exchange by its event iteration and the derivatives in continuous-time mode.
+fn instance_cycle3(model: usize, me: bool) {
+    let inst = fmi3::instantiate_as(model, me, false);
+    fmi3::init(&inst);
+    if me {
+        let (mut a, mut b, mut c, mut d, mut e, mut t) = (true, true, true, true, true, 0.0);
+        assert_eq!(
+            fmi3UpdateDiscreteStates(inst.c, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t),
+            0
+        );
+        assert_eq!(fmi3EnterContinuousTimeMode(inst.c), 0);
+        let nx = marine_fmus::variables::states(MODELS[model].info.variables).len();
+        let mut dx = vec![0.0; nx];
+        assert_eq!(fmi3GetContinuousStateDerivatives(inst.c, dx.as_mut_ptr(), nx), 0);
+    } else {
+        assert_eq!(fmi3::do_step(&inst, 0.0, 0.1), 0);
+    }
+    fmi3FreeInstance(inst.c);
+}
+
 /// Runs `cycle` `warm` times, then `n` times, and gives the growth of the resident set (KiB).
 fn growth(n: usize, warm: usize, mut cycle: impl FnMut()) -> i64 {
     for _ in 0..warm {
@@ -75,23 +115,36 @@ fn state_and_instance_cycles_keep_memory_flat() {
         let inst = fmi_calls::instantiate_good(model);
         fmi_calls::init(&inst);
         assert_eq!(fmi2DoStep(inst.c, 0.0, 0.1, 1), 0);
-        let t = Instant::now();
-        let g = growth(states, states / 10, || state_cycle(&inst));
-        eprintln!(
-            "{id}: {states} state cycles, RSS growth {g} KiB, {:.1} s",
-            t.elapsed().as_secs_f64()
-        );
-        assert!(g < FLAT_KIB, "{id}: {states} state cycles grew the RSS by {g} KiB");
+        flat(id, "FMI 2.0 state", states, || state_cycle(&inst));
         fmi2FreeInstance(inst.c);
-        let t = Instant::now();
-        let g = growth(instances, instances / 10, || instance_cycle(model));
-        eprintln!(
-            "{id}: {instances} instantiate/initialise/step/free cycles, RSS growth {g} KiB, {:.1} s",
-            t.elapsed().as_secs_f64()
-        );
-        assert!(
-            g < FLAT_KIB,
-            "{id}: {instances} instance cycles grew the RSS by {g} KiB"
+        flat(id, "FMI 2.0 instantiate/initialise/step/free", instances, || {
+            instance_cycle(model)
+        });
+        let inst = fmi3::instantiate_as(model, false, false);
+        fmi3::init(&inst);
+        assert_eq!(fmi3::do_step(&inst, 0.0, 0.1), 0);
+        flat(id, "FMI 3.0 state", states, || state_cycle3(&inst));
+        fmi3FreeInstance(inst.c);
+        let mut k = 0;
+        flat(
+            id,
+            "FMI 3.0 instantiate/initialise/advance/free (CS and ME)",
+            instances,
+            || {
+                k += 1;
+                instance_cycle3(model, k % 2 == 0)
+            },
         );
     }
+}
+
+/// `n` cycles after a warm-up of a tenth grow the resident set by less than [`FLAT_KIB`].
+fn flat(id: &str, what: &str, n: usize, cycle: impl FnMut()) {
+    let t = Instant::now();
+    let g = growth(n, n / 10, cycle);
+    eprintln!(
+        "{id}: {n} {what} cycles, RSS growth {g} KiB, {:.1} s",
+        t.elapsed().as_secs_f64()
+    );
+    assert!(g < FLAT_KIB, "{id}: {n} {what} cycles grew the RSS by {g} KiB");
 }

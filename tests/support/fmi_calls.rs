@@ -23,7 +23,7 @@
 use marine_fmus::fmi2::exports::*;
 use marine_fmus::registry::{guids, MODELS};
 use marine_fmus::variables::{Start, VarType, Variable};
-use std::ffi::{c_char, c_int, CString};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::path::PathBuf;
 use std::sync::{Mutex, OnceLock};
 
@@ -209,6 +209,10 @@ impl<'a> Bytes<'a> {
     }
 }
 
+/// The FMI 3.0 half of the harness (the fuzz target `calls3`).
+#[path = "fmi3_calls.rs"]
+pub mod fmi3;
+
 // ---- the models' resources ------------------------------------------------------------------------
 
 /// A folder per model holding its resource files (from the registry), checked once per process.
@@ -240,6 +244,82 @@ fn resource_dir(model: usize) -> &'static PathBuf {
 
 fn good_uri(model: usize) -> String {
     format!("file://{}", resource_dir(model).display())
+}
+
+// ---- what the checks need of an instance, in either standard -------------------------------------
+
+/// An instance as the harness holds it, in either standard: what the contract's checks
+/// ([`check`], [`after_step`]) and the [`World`] of an input need of it.
+pub trait Held: Sized {
+    /// The prefix of the standard's function names ("fmi2", "fmi3"), which a refusal's message names.
+    const PREFIX: &'static str;
+    /// The index of its model in the registry.
+    fn model(&self) -> usize;
+    /// What its logger collected since the last check.
+    fn messages(&self) -> &Messages;
+    /// It has a logger (errors must reach it).
+    fn has_logger(&self) -> bool;
+    /// Discards must reach the logger too (instantiated with loggingOn, no SetDebugLogging since).
+    fn discards_logged(&self) -> bool;
+    /// The instance's FMU state as bytes, or None where no state can be taken (Fatal).
+    fn fingerprint(&self) -> Option<Vec<u8>>;
+    /// Every Real (Float64) variable read in one call: the status, and each value with its
+    /// value reference (the table's, for an array's elements).
+    fn all_reals(&self) -> (c_int, Vec<(u32, f64)>);
+    /// An instance of `model` made the right way.
+    fn instantiate_good(model: usize) -> Self;
+    /// Frees an FMU state through this instance.
+    fn free_state(&self, state: &mut *mut c_void) -> c_int;
+    /// Frees the instance.
+    fn free(self);
+}
+
+impl Held for Inst {
+    const PREFIX: &'static str = "fmi2";
+    fn model(&self) -> usize {
+        self.model
+    }
+    fn messages(&self) -> &Messages {
+        &self.messages
+    }
+    fn has_logger(&self) -> bool {
+        self.logger
+    }
+    fn discards_logged(&self) -> bool {
+        self.discards_logged.get()
+    }
+    fn fingerprint(&self) -> Option<Vec<u8>> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        if fmi2GetFMUstate(self.c, &mut s) != OK {
+            return None;
+        }
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(self.c, s, &mut size), OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut c_char, size),
+            OK
+        );
+        assert_eq!(fmi2FreeFMUstate(self.c, &mut s), OK);
+        assert!(s.is_null(), "fmi2FreeFMUstate did not null the state");
+        self.messages.lock().unwrap().clear();
+        Some(bytes)
+    }
+    fn all_reals(&self) -> (c_int, Vec<(u32, f64)>) {
+        let vrs = self.real_vrs();
+        let mut xs = vec![f64::NAN; vrs.len()];
+        let s = fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr());
+        (s, vrs.into_iter().zip(xs).collect())
+    }
+    fn instantiate_good(model: usize) -> Self {
+        instantiate_good(model)
+    }
+    fn free_state(&self, state: &mut *mut c_void) -> c_int {
+        fmi2FreeFMUstate(self.c, state)
+    }
+    fn free(self) {
+        fmi2FreeInstance(self.c)
+    }
 }
 
 // ---- one instance as the harness holds it ---------------------------------------------------------
@@ -288,30 +368,11 @@ impl Inst {
             .filter(|&vr| self.vars()[vr as usize].var_type() == VarType::Real)
             .collect()
     }
-
-    /// The instance's FMU state as bytes, or None where no state can be taken (Fatal).
-    fn fingerprint(&self) -> Option<Vec<u8>> {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        if fmi2GetFMUstate(self.c, &mut s) != OK {
-            return None;
-        }
-        let mut size = 0usize;
-        assert_eq!(fmi2SerializedFMUstateSize(self.c, s, &mut size), OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut c_char, size),
-            OK
-        );
-        assert_eq!(fmi2FreeFMUstate(self.c, &mut s), OK);
-        assert!(s.is_null(), "fmi2FreeFMUstate did not null the state");
-        self.messages.lock().unwrap().clear();
-        Some(bytes)
-    }
 }
 
-/// The time in a serialized state (layout of src/fmi2/state.rs: magic, version, GUID, state u16,
+/// The time in a serialized state, either standard's (layout of src/fmi/state.rs: magic, version, GUID, state u16,
 /// dirty u8, time).
-fn time_in(bytes: &[u8]) -> f64 {
+pub fn time_in(bytes: &[u8]) -> f64 {
     let n = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
     let at = 16 + n + 3;
     f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap())
@@ -387,14 +448,16 @@ pub fn instantiate_as(model: usize, fmu_type: c_int, logging_on: bool) -> Inst {
 
 // ---- the contract on one call ---------------------------------------------------------------------
 
-/// Checks a call's status and messages; `before` is the instance's state before the call.
-fn check(inst: &Inst, call: &str, status: c_int, before: &Option<Vec<u8>>) {
-    let id = MODELS[inst.model].info.identifier;
+/// Checks a call's status and messages; `before` is the instance's state before the call. The
+/// same contract in both standards (`I::PREFIX` is the standard's, which every message names).
+pub fn check<I: Held>(inst: &I, call: &str, status: c_int, before: &Option<Vec<u8>>) {
+    let id = MODELS[inst.model()].info.identifier;
+    let prefix = I::PREFIX;
     assert!(
         (0..=4).contains(&status),
-        "{id} {call}: status {status} is not an fmi2Status"
+        "{id} {call}: status {status} is not an {prefix}Status"
     );
-    let messages = std::mem::take(&mut *inst.messages.lock().unwrap());
+    let messages = std::mem::take(&mut *inst.messages().lock().unwrap());
     if std::env::var_os("FUZZ_TRACE").is_some() {
         eprintln!("{id} {call} -> {status} {:?}", messages.last().map(|m| &m.2));
     }
@@ -402,10 +465,10 @@ fn check(inst: &Inst, call: &str, status: c_int, before: &Option<Vec<u8>>) {
         assert!(!m.2.starts_with("panic in "), "{id} {call}: {}", m.2);
         assert!((0..=4).contains(&m.0), "{id} {call}: logged status {}", m.0);
     }
-    let must_log = status == ERROR || (status == DISCARD && inst.discards_logged.get());
-    if inst.logger && must_log {
+    let must_log = status == ERROR || (status == DISCARD && inst.discards_logged());
+    if inst.has_logger() && must_log {
         assert!(
-            messages.iter().any(|m| m.0 == status && m.2.contains("fmi2")),
+            messages.iter().any(|m| m.0 == status && m.2.contains(prefix)),
             "{id} {call}: status {status} without a message naming the call; messages {messages:?}"
         );
     }
@@ -414,7 +477,7 @@ fn check(inst: &Inst, call: &str, status: c_int, before: &Option<Vec<u8>>) {
             let after = inst.fingerprint();
             assert!(
                 after.as_ref() == Some(before),
-                "{id} {call}: refused with fmi2Error ({messages:?}) but the instance changed"
+                "{id} {call}: refused with {prefix}Error ({messages:?}) but the instance changed"
             );
         }
     }
@@ -422,55 +485,68 @@ fn check(inst: &Inst, call: &str, status: c_int, before: &Option<Vec<u8>>) {
 
 // ---- the call sequence ----------------------------------------------------------------------------
 
-/// The world of one input: the instances and the FMU states the host holds.
-pub struct World {
-    pub slots: Vec<Option<Inst>>,
-    pub states: Vec<(fmi2FMUstate, usize)>,
+/// The world of one input: the instances and the FMU states the host holds (in either standard).
+pub struct World<I: Held> {
+    pub slots: Vec<Option<I>>,
+    pub states: Vec<(*mut c_void, usize)>,
+    pub budget: Budget,
+}
+
+/// The steps taken by one input, against the bounds per input ([`MAX_STEPS`], [`MAX_LONG_STEPS`]).
+#[derive(Default)]
+pub struct Budget {
     pub steps: usize,
     pub long_steps: usize,
 }
 
-impl World {
-    pub fn new() -> World {
+impl Budget {
+    /// Whether one more step of `h` s is within the bounds; if so, counts it.
+    pub fn take(&mut self, h: f64) -> bool {
+        if self.steps >= MAX_STEPS || (h > LONG_STEP && self.long_steps >= MAX_LONG_STEPS) {
+            return false;
+        }
+        self.steps += 1;
+        self.long_steps += (h > LONG_STEP) as usize;
+        true
+    }
+}
+
+impl<I: Held> World<I> {
+    pub fn new() -> World<I> {
         World {
             slots: (0..MAX_INSTANCES).map(|_| None).collect(),
             states: Vec::new(),
-            steps: 0,
-            long_steps: 0,
+            budget: Budget::default(),
         }
     }
 
-    /// Frees every state and instance, checking each free.
+    /// Frees every state (through any live instance, or one made for it) and instance, checking
+    /// each free.
     pub fn teardown(&mut self) {
         while let Some((mut s, model)) = self.states.pop() {
-            let any = self.slots.iter().flatten().next();
-            let temp;
-            let inst = match any {
-                Some(i) => i,
-                None => {
-                    temp = instantiate_good(model);
-                    self.slots[0] = Some(temp);
-                    self.slots[0].as_ref().unwrap()
-                }
-            };
-            let st = fmi2FreeFMUstate(inst.c, &mut s);
+            if self.slots.iter().all(|s| s.is_none()) {
+                self.slots[0] = Some(I::instantiate_good(model));
+            }
+            let inst = self.slots.iter().flatten().next().unwrap();
+            let st = inst.free_state(&mut s);
             assert_eq!(
                 st,
                 OK,
-                "fmi2FreeFMUstate at teardown: {:?}",
-                inst.messages.lock().unwrap()
+                "{}FreeFMUState at teardown: {:?}",
+                I::PREFIX,
+                inst.messages().lock().unwrap()
             );
             assert!(s.is_null());
         }
         for slot in &mut self.slots {
             if let Some(inst) = slot.take() {
-                fmi2FreeInstance(inst.c);
+                inst.free();
             }
         }
     }
 }
 
-impl Default for World {
+impl<I: Held> Default for World<I> {
     fn default() -> Self {
         World::new()
     }
@@ -480,17 +556,17 @@ impl Default for World {
 /// Returns the number of calls decoded and of doSteps made.
 pub fn run_calls(data: &[u8]) -> (usize, usize) {
     let mut b = Bytes::new(data);
-    let mut w = World::new();
+    let mut w = World::<Inst>::new();
     let mut calls = 0;
     while !b.done() && calls < MAX_CALLS {
         calls += 1;
         one_call(&mut b, &mut w);
     }
     w.teardown();
-    (calls, w.steps)
+    (calls, w.budget.steps)
 }
 
-fn one_call(b: &mut Bytes, w: &mut World) {
+fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
     let op = b.u8();
     let k = (b.u8() as usize) % MAX_INSTANCES;
     if op % 32 == 0 {
@@ -607,18 +683,16 @@ fn one_call(b: &mut Bytes, w: &mut World) {
             ("fmi2GetString", s)
         }
         17..=20 => {
-            if w.steps >= MAX_STEPS {
+            if w.budget.steps >= MAX_STEPS {
                 return;
             }
             let n = if op % 32 == 20 { 1 + b.u8() as usize % 8 } else { 1 };
             let h = b.step();
             let mut last = ("fmi2DoStep", OK);
             for _ in 0..n {
-                if w.steps >= MAX_STEPS || (h > LONG_STEP && w.long_steps >= MAX_LONG_STEPS) {
+                if !w.budget.take(h) {
                     break;
                 }
-                w.steps += 1;
-                w.long_steps += (h > LONG_STEP) as usize;
                 let before = inst.fingerprint();
                 let now = before.as_deref().map_or(0.0, time_in);
                 let t = match b.u8() % 8 {
@@ -913,20 +987,20 @@ fn one_call(b: &mut Bytes, w: &mut World) {
     check(inst, name, status, &before);
 }
 
-/// After a step: an OK step leaves every Real readable and finite; a discarded one keeps the time.
-fn after_step(inst: &Inst, status: c_int, t_before: f64) {
-    let id = MODELS[inst.model].info.identifier;
+/// After a step (either standard's, or a model-exchange integrator step): an OK step leaves every
+/// Real readable and finite; a discarded one keeps the time.
+pub fn after_step<I: Held>(inst: &I, status: c_int, t_before: f64) {
+    let id = MODELS[inst.model()].info.identifier;
+    let prefix = I::PREFIX;
     if status == OK {
-        let vrs = inst.real_vrs();
-        let mut xs = vec![f64::NAN; vrs.len()];
-        let s = fmi2GetReal(inst.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr());
-        let msgs = std::mem::take(&mut *inst.messages.lock().unwrap());
+        let (s, xs) = inst.all_reals();
+        let msgs = std::mem::take(&mut *inst.messages().lock().unwrap());
         assert_eq!(
             s, OK,
-            "{id}: after fmi2DoStep answered fmi2OK, fmi2GetReal answered {s}: {msgs:?}"
+            "{id}: after a step answered {prefix}OK, reading every Real answered {s}: {msgs:?}"
         );
-        for (vr, x) in vrs.iter().zip(&xs) {
-            assert!(x.is_finite(), "{id}: fmi2DoStep answered fmi2OK and left vr {vr} = {x}");
+        for (vr, x) in &xs {
+            assert!(x.is_finite(), "{id}: a step answered {prefix}OK and left vr {vr} = {x}");
         }
     }
     if status == DISCARD {
@@ -941,7 +1015,7 @@ fn state_count(model: usize) -> usize {
     marine_fmus::variables::states(MODELS[model].info.variables).len()
 }
 
-fn instantiate(b: &mut Bytes, w: &mut World, k: usize) {
+fn instantiate(b: &mut Bytes, w: &mut World<Inst>, k: usize) {
     if let Some(old) = w.slots[k].take() {
         fmi2FreeInstance(old.c);
     }
