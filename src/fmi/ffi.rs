@@ -240,21 +240,18 @@ pub fn instantiate(r: Request) -> *mut c_void {
         Some(n) if !n.is_empty() => n,
         _ => return fail(&r.logger, "instanceName is null or empty: expected a name".into()),
     };
-    let (what, lookup): (&str, fn(&str) -> Option<&'static Entry>) = match r.standard {
-        Standard::Fmi2 => ("fmuGUID", registry::by_guid),
-        Standard::Fmi3 => ("instantiationToken", registry::by_token),
+    let (what, noun, lookup): (&str, &str, fn(&str) -> Option<&'static Entry>) = match r.standard {
+        Standard::Fmi2 => ("fmuGUID", "GUID", registry::by_guid),
+        Standard::Fmi3 => ("instantiationToken", "instantiation token", registry::by_token),
     };
     let Some(token) = r.token else {
-        return fail(
-            &r.logger,
-            format!("{what} is null: expected the one of modelDescription.xml"),
-        );
+        let text = format!("{what} is null: expected the {noun} of modelDescription.xml");
+        return fail(&r.logger, text);
     };
     let Some(entry) = lookup(token) else {
-        return fail(
-            &r.logger,
-            format!("{what} {token} is not the one of any model in this binary (stale modelDescription.xml?)"),
-        );
+        let text =
+            format!("{what} {token} is not the {noun} of any model in this binary (stale modelDescription.xml?)");
+        return fail(&r.logger, text);
     };
     match Instance::new(
         name,
