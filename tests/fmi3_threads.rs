@@ -65,13 +65,16 @@ fn run(model: usize, me: bool, variant: usize) -> Vec<u64> {
 
 #[test]
 fn many_fmi3_instances_on_many_threads_are_independent() {
-    let runs: Vec<(usize, bool, usize)> = (0..MODELS.len())
-        .flat_map(|m| {
-            [false, true]
-                .into_iter()
-                .flat_map(move |me| (0..2).map(move |v| (m, me, v)))
-        })
-        .collect();
+    // Plain loops (a nested flat_map over bool arrays here made valgrind see an uninitialised
+    // read inside the iterator adapters of the test itself).
+    let mut runs: Vec<(usize, bool, usize)> = Vec::new();
+    for m in 0..MODELS.len() {
+        for me in [false, true] {
+            for v in 0..2 {
+                runs.push((m, me, v));
+            }
+        }
+    }
     let alone: Vec<Vec<u64>> = runs.iter().map(|&(m, me, v)| run(m, me, v)).collect();
     let together: Vec<Vec<u64>> = std::thread::scope(|s| {
         let handles: Vec<_> = runs.iter().map(|&(m, me, v)| s.spawn(move || run(m, me, v))).collect();

@@ -2,8 +2,9 @@
 # The reliability checks CI runs (docs/reliability.md), kept to a few minutes:
 # - each fuzz target for a fixed number of executions from the committed seeds (cargo fuzz,
 #   nightly, AddressSanitizer); any crash, leak or contract violation fails the run;
-# - the Rust tests of the C API (tests/c_api.rs) under valgrind memcheck: no error, no definite
-#   leak (the quickest of the valgrind runs; tests/full_scenarios.rs is run by hand, see docs/reliability.md);
+# - the Rust tests of the C API of both standards (tests/c_api.rs, fmi3.rs, fmi3_threads.rs) under valgrind
+#   memcheck: no error, no definite leak (the quickest of the valgrind runs; tests/full_scenarios.rs
+#   is run by hand, see docs/reliability.md);
 # - every kept fuzz input replayed by a release build (slow-* ones included).
 # Installs what it needs (cargo-fuzz, valgrind) when missing. Without a nightly toolchain the fuzz
 # part is skipped with a message (no toolchain can be fetched here).
@@ -18,13 +19,17 @@ if ! command -v valgrind > /dev/null; then
   echo "installing valgrind"
   apt-get update -qq && apt-get install -y -qq valgrind > /dev/null
 fi
-cargo test --release --test c_api --no-run 2>&1 | tail -1
-bin="$(cargo test --release --test c_api --no-run --message-format=json 2>/dev/null \
-  | grep -o '"executable":"[^"]*c_api[^"]*"' | tail -1 | cut -d'"' -f4)"
-echo "valgrind memcheck: $bin"
-valgrind --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite \
-  --show-leak-kinds=definite "$bin" --test-threads=1
-echo "valgrind memcheck: no error, no definite leak ($((SECONDS - t0)) s so far)"
+# The C API of each standard: tests/c_api.rs (fmi2), tests/fmi3.rs and tests/fmi3_threads.rs (fmi3).
+for test in c_api fmi3 fmi3_threads; do
+  ts=$SECONDS
+  cargo test --release --test "$test" --no-run 2>&1 | tail -1
+  bin="$(cargo test --release --test "$test" --no-run --message-format=json 2>/dev/null \
+    | grep -o "\"executable\":\"[^\"]*/$test-[^\"]*\"" | tail -1 | cut -d'"' -f4)"
+  echo "valgrind memcheck: $bin"
+  valgrind --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite \
+    --show-leak-kinds=definite "$bin" --test-threads=1
+  echo "valgrind memcheck of $test: no error, no definite leak ($((SECONDS - ts)) s)"
+done
 # Every kept fuzz input, slow-* ones too (the debug build of cargo test skips those).
 ts=$SECONDS
 cargo test --release --test fuzz_regressions --quiet
@@ -42,7 +47,7 @@ cargo +nightly fuzz build --fuzz-dir tests/fuzz
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 bins="tests/fuzz/target/x86_64-unknown-linux-gnu/release"
-for spec in calls:1000 deserialize:2000 uri:20000; do
+for spec in calls:1000 calls3:2000 deserialize:2000 uri:20000; do
   target="${spec%%:*}"
   runs=$(( ${spec##*:} * scale ))
   mkdir -p "$work/$target"
