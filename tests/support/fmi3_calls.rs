@@ -943,7 +943,19 @@ fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
                         let i = b.u8() as usize % n;
                         x[i] = b.real(None);
                     }
-                    ("fmi3SetContinuousStates", fmi3SetContinuousStates(c, x.as_ptr(), n), nx)
+                    // Checked against the state after that get (which, in initialisation mode,
+                    // initialises the model).
+                    let before = inst.fingerprint();
+                    let s = fmi3SetContinuousStates(c, x.as_ptr(), n);
+                    if n != nx {
+                        refused(
+                            id,
+                            "fmi3SetContinuousStates",
+                            s,
+                            "the array's length is not the model's",
+                        );
+                    }
+                    return check(inst, "fmi3SetContinuousStates", s, &before);
                 }
                 1 => (
                     "fmi3GetContinuousStateDerivatives",
