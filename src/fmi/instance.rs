@@ -367,12 +367,12 @@ impl Instance {
         Status::Error
     }
 
-    /// The model's initialisation on a copy of the values, kept only on success; `Err` carries
-    /// the message to log.
+    /// The model's initialisation on a copy of the values and of the model, kept only on success;
+    /// `Err` carries the message to log.
     fn run_initialization(&mut self, call: &str) -> Result<(), String> {
         let mut values = self.values.clone();
         let mut log = Log::default();
-        let (model, time) = (&mut self.model, self.start_time);
+        let (mut model, time) = (self.model.clone_box(), self.start_time);
         let result = catch_unwind(AssertUnwindSafe(|| model.initialize(&mut values, time, &mut log)));
         self.forward(log);
         match result {
@@ -380,6 +380,7 @@ impl Instance {
                 if let Some(bad) = self.non_finite(&values) {
                     return Err(format!("{call}: initialisation failed: {bad}"));
                 }
+                self.model = model;
                 self.values = values;
                 self.time = time;
                 self.dirty = false;
