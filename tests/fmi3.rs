@@ -270,8 +270,10 @@ fn arrays_are_set_whole_and_checked_before_anything_changes() {
     let mut bad = forces;
     bad[3] = f64::NAN;
     i.refused(fmi3SetFloat64(i.c, &force, 1, bad.as_ptr(), 6), "f_foil4", &before);
+    // (other values than the array holds: a refused call that wrote one would show)
+    let other = [9.0; 6];
     i.refused(
-        fmi3SetFloat64(i.c, &force, 1, forces.as_ptr(), 5),
+        fmi3SetFloat64(i.c, &force, 1, other.as_ptr(), 5),
         "nValues = 5",
         &before,
     );

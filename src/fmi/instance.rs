@@ -362,6 +362,23 @@ impl Instance {
         outcome.map_err(|text| self.log_error(&text))
     }
 
+    /// Runs a call that may initialise the model first (a getter in initialisation mode, on values
+    /// not initialised yet); when the call is then refused (`refused` of its result), the
+    /// initialisation is undone with it: a refused call changes nothing.
+    fn unchanged_on_refusal<R>(&mut self, refused: fn(&R) -> bool, body: impl FnOnce(&mut Self) -> R) -> R {
+        if !(self.state == State::InitializationMode && self.init_outcome.is_none()) {
+            return body(self);
+        }
+        let before = (self.values.clone(), self.model.clone_box(), self.time, self.dirty);
+        let result = body(self);
+        if refused(&result) && matches!(self.init_outcome, Some(Ok(()))) {
+            (self.values, self.model, self.time, self.dirty) = before;
+            self.init_outcome = None;
+            self.derivatives_fresh = false;
+        }
+        result
+    }
+
     fn log_error(&self, text: &str) -> Refused {
         self.log(Status::Error, Category::Error, text);
         Status::Error

@@ -133,6 +133,10 @@ impl Instance {
     }
 
     pub fn get_derivatives(&mut self, call: &str, dx: &mut [f64]) -> Status {
+        self.unchanged_on_refusal(|s: &Status| *s != Status::Ok, |i| i.derivatives_into(call, dx))
+    }
+
+    fn derivatives_into(&mut self, call: &str, dx: &mut [f64]) -> Status {
         let n = self.state_pairs().len();
         if let Err(s) = self.check_length(call, "nx", dx.len(), n, "continuous states") {
             return s;
@@ -144,6 +148,10 @@ impl Instance {
     }
 
     pub fn get_continuous_states(&mut self, call: &str, x: &mut [f64]) -> Status {
+        self.unchanged_on_refusal(|s: &Status| *s != Status::Ok, |i| i.states_into(call, x))
+    }
+
+    fn states_into(&mut self, call: &str, x: &mut [f64]) -> Status {
         let n = self.state_pairs().len();
         if let Err(s) = self.check_length(call, "nx", x.len(), n, "continuous states") {
             return s;
@@ -173,6 +181,10 @@ impl Instance {
     }
 
     pub fn get_event_indicators(&mut self, call: &str, z: &mut [f64]) -> Status {
+        self.unchanged_on_refusal(|s: &Status| *s != Status::Ok, |i| i.indicators_into(call, z))
+    }
+
+    fn indicators_into(&mut self, call: &str, z: &mut [f64]) -> Status {
         let n = self.model.info().event_indicators.len();
         if let Err(s) = self.check_length(call, "ni", z.len(), n, "event indicators") {
             return s;
@@ -228,6 +240,18 @@ impl Instance {
     /// the question is df/dx; otherwise a central difference along `dv_known` (two evaluations of
     /// a copy of the model, whatever the number of knowns).
     pub fn directional_derivative(
+        &mut self,
+        call: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+    ) -> Result<Vec<f64>, Refused> {
+        self.unchanged_on_refusal(Result::is_err, |i| {
+            i.directional_derivative_of(call, unknowns, knowns, dv_known)
+        })
+    }
+
+    fn directional_derivative_of(
         &mut self,
         call: &str,
         unknowns: &[u32],

@@ -91,6 +91,10 @@ impl Instance {
 
     /// Values of the host's value references, in its standard's sense.
     pub fn get_served(&mut self, call: &str, ty: VarType, vrs: &[u32], n_values: usize) -> Result<Vec<Value>, Refused> {
+        self.unchanged_on_refusal(Result::is_err, |i| i.served_values(call, ty, vrs, n_values))
+    }
+
+    fn served_values(&mut self, call: &str, ty: VarType, vrs: &[u32], n_values: usize) -> Result<Vec<Value>, Refused> {
         if self.standard == Standard::Fmi2 {
             return self.get(call, ty, vrs);
         }
