@@ -73,7 +73,7 @@ def test_co_simulation_equals_fmi2_to_the_bit(identifier):
         assert np.array_equal(bits(c2[name]), bits(c3[name])), (identifier, name)
 
 
-@pytest.mark.parametrize("identifier", ["yacht_pid", "cplane_depth", "catamaran", "flying_yacht"])
+@pytest.mark.parametrize("identifier", IDS)
 def test_model_exchange_under_cvode_equals_fmi2s(identifier):
     p2, p3 = fmu_path(identifier, "2"), fmi3_or_skip(identifier)
     stop = {"catamaran": 10.0, "flying_yacht": 2.0}.get(identifier)
@@ -82,7 +82,7 @@ def test_model_exchange_under_cvode_equals_fmi2s(identifier):
     r3 = simulate_fmu(p3, output=outputs_of(p3), **kw)
     c2, c3 = columns(r2, p2), columns(r3, p3)
     # The same derivatives to the bit (tests/fmi3.rs), and fmpy's FMI 2.0 and 3.0 ME loops call
-    # CVode alike: the same numbers (measured: identical on all four).
+    # CVode alike: the same numbers (measured: identical on all six).
     assert set(c2) == set(c3)
     for name in c2:
         assert np.array_equal(bits(c2[name]), bits(c3[name])), (identifier, name)
