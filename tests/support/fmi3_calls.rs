@@ -391,9 +391,21 @@ pub fn run_calls(data: &[u8]) -> (usize, usize) {
 }
 
 /// `status` must be a refusal (fmi3Error, or fmi3Fatal on an instance past saving).
-fn refused(id: &str, call: &str, status: c_int, why: &str) {
-    assert!(status >= ERROR, "{id} {call}: answered {status}, but {why}");
-}
+/// FMI 3.0's FMU-state functions for [`state_call`].
+const STATE_CALLS: StateCalls = StateCalls {
+    get: ("fmi3GetFMUState", |c, s| fmi3GetFMUState(c, s)),
+    set: ("fmi3SetFMUState", |c, s| fmi3SetFMUState(c, s)),
+    free: ("fmi3FreeFMUState", |c, s| fmi3FreeFMUState(c, s)),
+    size: ("fmi3SerializedFMUStateSize", |c, s, n| {
+        fmi3SerializedFMUStateSize(c, s, n)
+    }),
+    serialize: ("fmi3SerializeFMUState", |c, s, bytes, n| {
+        fmi3SerializeFMUState(c, s, bytes, n)
+    }),
+    deserialize: ("fmi3DeserializeFMUState", |c, bytes, n, s| {
+        fmi3DeserializeFMUState(c, bytes, n, s)
+    }),
+};
 
 fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
     let op = b.u8();
@@ -637,115 +649,10 @@ fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
                 return;
             }
         }
-        17 => {
-            // fmi3GetFMUState: a new state, or into one the host holds (overwritten).
-            let s = if b.u8() % 4 == 0 && !w.states.is_empty() {
-                let j = b.u8() as usize % w.states.len();
-                let s = fmi3GetFMUState(c, &mut w.states[j].0);
-                if s == OK {
-                    w.states[j].1 = inst.model;
-                }
-                s
-            } else if w.states.len() < MAX_STATES {
-                let mut st: fmi3FMUState = std::ptr::null_mut();
-                let s = fmi3GetFMUState(c, &mut st);
-                if s == OK {
-                    assert!(!st.is_null());
-                    w.states.push((st, inst.model));
-                }
-                s
-            } else {
-                let s = fmi3GetFMUState(c, std::ptr::null_mut());
-                refused(id, "fmi3GetFMUState", s, "the state's pointer is null");
-                s
-            };
-            ("fmi3GetFMUState", s)
-        }
-        18 => {
-            let mut junk = [0u64; 4];
-            let st = match b.u8() % 8 {
-                0 => std::ptr::null_mut(),
-                1 => junk.as_mut_ptr() as fmi3FMUState,
-                _ if w.states.is_empty() => std::ptr::null_mut(),
-                j => w.states[j as usize % w.states.len()].0,
-            };
-            let s = fmi3SetFMUState(c, st);
-            if st.is_null() || st == junk.as_mut_ptr() as fmi3FMUState {
-                refused(id, "fmi3SetFMUState", s, "the state is null or not one of ours");
-            }
-            ("fmi3SetFMUState", s)
-        }
-        19 => {
-            let s = match b.u8() % 4 {
-                0 => fmi3FreeFMUState(c, std::ptr::null_mut()),
-                1 => {
-                    let mut null: fmi3FMUState = std::ptr::null_mut();
-                    fmi3FreeFMUState(c, &mut null)
-                }
-                _ if w.states.is_empty() => OK,
-                j => {
-                    let j = j as usize % w.states.len();
-                    let s = fmi3FreeFMUState(c, &mut w.states[j].0);
-                    if s == OK {
-                        assert!(w.states[j].0.is_null());
-                        w.states.swap_remove(j);
-                    }
-                    s
-                }
-            };
-            ("fmi3FreeFMUState", s)
-        }
-        20 => {
-            // Serialize a held state (through this instance), perhaps damage the bytes, and
-            // deserialize them on this instance.
-            if w.states.is_empty() || w.states.len() >= MAX_STATES {
-                return;
-            }
-            let (st, model) = w.states[b.u8() as usize % w.states.len()];
-            let mut size = 0usize;
-            let s = fmi3SerializedFMUStateSize(c, st, &mut size);
-            check(inst, "fmi3SerializedFMUStateSize", s, &before);
-            if s != OK {
-                return;
-            }
-            let short = b.u8() % 8 == 0;
-            let give = if short { size.saturating_sub(1) } else { size };
-            let mut bytes = vec![0u8; size];
-            let s = fmi3SerializeFMUState(c, st, bytes.as_mut_ptr(), give);
-            check(inst, "fmi3SerializeFMUState", s, &before);
-            if short && size > 0 {
-                assert_eq!(s, ERROR, "{id}: fmi3SerializeFMUState wrote into a buffer too small");
-            }
-            if s != OK {
-                return;
-            }
-            let mut len = size;
-            let mut damaged = false;
-            match b.u8() % 6 {
-                0 if size > 0 => {
-                    let at = b.u32() as usize % size;
-                    bytes[at] ^= b.u8() | 1;
-                    damaged = true;
-                }
-                1 => {
-                    len = b.u32() as usize % (size + 1);
-                    damaged = len < size;
-                }
-                _ => {}
-            }
-            let mut out: fmi3FMUState = std::ptr::null_mut();
-            let s = fmi3DeserializeFMUState(c, bytes.as_ptr(), len, &mut out);
-            if damaged {
-                refused(id, "fmi3DeserializeFMUState", s, "the bytes were damaged or cut");
-            }
-            if s == OK {
-                assert!(!out.is_null());
-                w.states.push((out, model));
-            } else {
-                assert!(out.is_null(), "{id}: a refused fmi3DeserializeFMUState made a state");
-            }
-            ("fmi3DeserializeFMUState", s)
-        }
+        17..=20 => match state_call(op % 32 - 17, b, &mut w.states, inst, c, &STATE_CALLS, &before) {
+            Some(answer) => answer,
+            None => return,
+        },
         21 => {
             let (unknowns, nu, _) = inst.vrs(b, VarType::Real);
             let (knowns, nk, _) = inst.vrs(b, VarType::Real);

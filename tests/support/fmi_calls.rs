@@ -566,6 +566,172 @@ pub fn run_calls(data: &[u8]) -> (usize, usize) {
     (calls, w.budget.steps)
 }
 
+/// One standard's FMU-state functions with their names (the C shapes are the same in FMI 2.0 and
+/// 3.0, up to the byte type of the serialized state).
+pub struct StateCalls {
+    pub get: (&'static str, fn(*mut c_void, *mut *mut c_void) -> c_int),
+    pub set: (&'static str, fn(*mut c_void, *mut c_void) -> c_int),
+    pub free: (&'static str, fn(*mut c_void, *mut *mut c_void) -> c_int),
+    pub size: (&'static str, fn(*mut c_void, *mut c_void, *mut usize) -> c_int),
+    pub serialize: (&'static str, fn(*mut c_void, *mut c_void, *mut u8, usize) -> c_int),
+    pub deserialize: (
+        &'static str,
+        fn(*mut c_void, *const u8, usize, *mut *mut c_void) -> c_int,
+    ),
+}
+
+/// An answer that must be a refusal.
+pub fn refused(id: &str, call: &str, status: c_int, why: &str) {
+    assert!(status >= ERROR, "{id} {call}: answered {status}, but {why}");
+}
+
+/// The FMU-state calls, decoded from `b` the same way in both standards: `op` 0 gets a state (new,
+/// into one held, or into a null pointer), 1 sets one (held, null or foreign), 2 frees one (held or
+/// null), 3 serializes a held state (perhaps into a buffer too small), perhaps damages the bytes and
+/// deserializes them. `None` when the input asked for nothing to call (or the check is done).
+pub fn state_call<I: Held>(
+    op: u8,
+    b: &mut Bytes,
+    states: &mut Vec<(*mut c_void, usize)>,
+    inst: &I,
+    c: *mut c_void,
+    calls: &StateCalls,
+    before: &Option<Vec<u8>>,
+) -> Option<(&'static str, c_int)> {
+    let id = MODELS[inst.model()].info.identifier;
+    let answer = match op {
+        0 => {
+            let (name, get) = calls.get;
+            let s = if b.u8() % 4 == 0 && !states.is_empty() {
+                let j = b.u8() as usize % states.len();
+                let s = get(c, &mut states[j].0);
+                if s == OK {
+                    states[j].1 = inst.model();
+                }
+                s
+            } else if states.len() < MAX_STATES {
+                let mut st: *mut c_void = std::ptr::null_mut();
+                let s = get(c, &mut st);
+                if s == OK {
+                    assert!(!st.is_null());
+                    states.push((st, inst.model()));
+                }
+                s
+            } else {
+                let s = get(c, std::ptr::null_mut());
+                refused(id, name, s, "the state's pointer is null");
+                s
+            };
+            (name, s)
+        }
+        1 => {
+            let mut junk = [0u64; 4];
+            let foreign = junk.as_mut_ptr() as *mut c_void;
+            let st = match b.u8() % 8 {
+                0 => std::ptr::null_mut(),
+                1 => foreign,
+                _ if states.is_empty() => std::ptr::null_mut(),
+                j => states[j as usize % states.len()].0,
+            };
+            let (name, set) = calls.set;
+            let s = set(c, st);
+            if st.is_null() || st == foreign {
+                refused(id, name, s, "the state is null or not one of ours");
+            }
+            (name, s)
+        }
+        2 => {
+            let (name, free) = calls.free;
+            let s = match b.u8() % 4 {
+                0 => free(c, std::ptr::null_mut()),
+                1 => {
+                    let mut null: *mut c_void = std::ptr::null_mut();
+                    free(c, &mut null)
+                }
+                _ if states.is_empty() => OK,
+                j => {
+                    let j = j as usize % states.len();
+                    let s = free(c, &mut states[j].0);
+                    if s == OK {
+                        assert!(states[j].0.is_null());
+                        states.swap_remove(j);
+                    }
+                    s
+                }
+            };
+            (name, s)
+        }
+        _ => {
+            if states.is_empty() || states.len() >= MAX_STATES {
+                return None;
+            }
+            let (st, model) = states[b.u8() as usize % states.len()];
+            let mut size = 0usize;
+            let s = (calls.size.1)(c, st, &mut size);
+            check(inst, calls.size.0, s, before);
+            if s != OK {
+                return None;
+            }
+            let short = b.u8() % 8 == 0;
+            let give = if short { size.saturating_sub(1) } else { size };
+            let mut bytes = vec![0u8; size];
+            let (name, serialize) = calls.serialize;
+            let s = serialize(c, st, bytes.as_mut_ptr(), give);
+            check(inst, name, s, before);
+            if short && size > 0 {
+                assert_eq!(s, ERROR, "{id}: {name} wrote into a buffer too small");
+            }
+            if s != OK {
+                return None;
+            }
+            let mut len = size;
+            let mut damaged = false;
+            match b.u8() % 6 {
+                0 if size > 0 => {
+                    let at = b.u32() as usize % size;
+                    bytes[at] ^= b.u8() | 1;
+                    damaged = true;
+                }
+                1 => {
+                    len = b.u32() as usize % (size + 1);
+                    damaged = len < size;
+                }
+                _ => {}
+            }
+            let (name, deserialize) = calls.deserialize;
+            let mut out: *mut c_void = std::ptr::null_mut();
+            let s = deserialize(c, bytes.as_ptr(), len, &mut out);
+            if damaged {
+                refused(id, name, s, "the bytes were damaged or cut");
+            }
+            if s == OK {
+                assert!(!out.is_null());
+                states.push((out, model));
+            } else {
+                assert!(out.is_null(), "{id}: a refused {name} made a state");
+            }
+            (name, s)
+        }
+    };
+    Some(answer)
+}
+
+/// FMI 2.0's FMU-state functions for [`state_call`].
+const STATE_CALLS: StateCalls = StateCalls {
+    get: ("fmi2GetFMUstate", |c, s| fmi2GetFMUstate(c, s)),
+    set: ("fmi2SetFMUstate", |c, s| fmi2SetFMUstate(c, s)),
+    free: ("fmi2FreeFMUstate", |c, s| fmi2FreeFMUstate(c, s)),
+    size: ("fmi2SerializedFMUstateSize", |c, s, n| {
+        fmi2SerializedFMUstateSize(c, s, n)
+    }),
+    serialize: ("fmi2SerializeFMUstate", |c, s, bytes, n| {
+        fmi2SerializeFMUstate(c, s, bytes as *mut c_char, n)
+    }),
+    deserialize: ("fmi2DeSerializeFMUstate", |c, bytes, n, s| {
+        fmi2DeSerializeFMUstate(c, bytes as *const c_char, n, s)
+    }),
+};
+
 fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
     let op = b.u8();
     let k = (b.u8() as usize) % MAX_INSTANCES;
@@ -711,101 +877,10 @@ fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
             let _ = last;
             return;
         }
-        21 => {
-            // fmi2GetFMUstate: a new state, or into one the host holds (overwritten).
-            let s = if b.u8() % 4 == 0 && !w.states.is_empty() {
-                let j = b.u8() as usize % w.states.len();
-                let s = fmi2GetFMUstate(c, &mut w.states[j].0);
-                if s == OK {
-                    w.states[j].1 = inst.model;
-                }
-                s
-            } else if w.states.len() < MAX_STATES {
-                let mut st: fmi2FMUstate = std::ptr::null_mut();
-                let s = fmi2GetFMUstate(c, &mut st);
-                if s == OK {
-                    assert!(!st.is_null());
-                    w.states.push((st, inst.model));
-                }
-                s
-            } else {
-                fmi2GetFMUstate(c, std::ptr::null_mut())
-            };
-            ("fmi2GetFMUstate", s)
-        }
-        22 => {
-            let mut junk = [0u64; 4];
-            let st = match b.u8() % 8 {
-                0 => std::ptr::null_mut(),
-                1 => junk.as_mut_ptr() as fmi2FMUstate,
-                _ if w.states.is_empty() => std::ptr::null_mut(),
-                j => w.states[j as usize % w.states.len()].0,
-            };
-            ("fmi2SetFMUstate", fmi2SetFMUstate(c, st))
-        }
-        23 => {
-            let s = match b.u8() % 4 {
-                0 => fmi2FreeFMUstate(c, std::ptr::null_mut()),
-                1 => {
-                    let mut null: fmi2FMUstate = std::ptr::null_mut();
-                    fmi2FreeFMUstate(c, &mut null)
-                }
-                _ if w.states.is_empty() => OK,
-                j => {
-                    let j = j as usize % w.states.len();
-                    let s = fmi2FreeFMUstate(c, &mut w.states[j].0);
-                    if s == OK {
-                        assert!(w.states[j].0.is_null());
-                        w.states.swap_remove(j);
-                    }
-                    s
-                }
-            };
-            ("fmi2FreeFMUstate", s)
-        }
-        24 => {
-            // Serialize a held state (through this instance), perhaps damage the bytes, and
-            // deserialize them on this instance.
-            if w.states.is_empty() || w.states.len() >= MAX_STATES {
-                return;
-            }
-            let (st, model) = w.states[b.u8() as usize % w.states.len()];
-            let mut size = 0usize;
-            let s = fmi2SerializedFMUstateSize(c, st, &mut size);
-            check(inst, "fmi2SerializedFMUstateSize", s, &before);
-            if s != OK {
-                return;
-            }
-            let short = b.u8() % 8 == 0;
-            let give = if short { size.saturating_sub(1) } else { size };
-            let mut bytes = vec![0u8; size];
-            let s = fmi2SerializeFMUstate(c, st, bytes.as_mut_ptr() as *mut c_char, give);
-            check(inst, "fmi2SerializeFMUstate", s, &before);
-            if short && size > 0 {
-                assert_eq!(s, ERROR, "fmi2SerializeFMUstate wrote into a buffer too small");
-            }
-            if s != OK {
-                return;
-            }
-            let mut len = size;
-            match b.u8() % 6 {
-                0 if size > 0 => {
-                    let at = b.u32() as usize % size;
-                    bytes[at] ^= b.u8() | 1;
-                }
-                1 => len = b.u32() as usize % (size + 1),
-                _ => {}
-            }
-            let mut out: fmi2FMUstate = std::ptr::null_mut();
-            let s = fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, len, &mut out);
-            if s == OK {
-                assert!(!out.is_null());
-                w.states.push((out, model));
-            } else {
-                assert!(out.is_null(), "a refused fmi2DeSerializeFMUstate made a state");
-            }
-            ("fmi2DeSerializeFMUstate", s)
-        }
+        21..=24 => match state_call(op % 32 - 21, b, &mut w.states, inst, c, &STATE_CALLS, &before) {
+            Some(answer) => answer,
+            None => return,
+        },
         25 => {
             let kind = b.u8() as c_int % 6 - 1;
             match b.u8() % 5 {
