@@ -147,6 +147,10 @@ pub struct Inst {
 
 impl Held for Inst {
     const PREFIX: &'static str = "fmi3";
+    const STATES: StateCalls = STATE_CALLS;
+    fn c(&self) -> *mut c_void {
+        self.c
+    }
     fn model(&self) -> usize {
         self.model
     }
@@ -159,22 +163,6 @@ impl Held for Inst {
     fn discards_logged(&self) -> bool {
         self.discards_logged.get()
     }
-    fn fingerprint(&self) -> Option<Vec<u8>> {
-        let mut s: fmi3FMUState = std::ptr::null_mut();
-        if fmi3GetFMUState(self.c, &mut s) != OK {
-            return None;
-        }
-        let mut size = 0usize;
-        assert_eq!(fmi3SerializedFMUStateSize(self.c, s, &mut size), OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(fmi3SerializeFMUState(self.c, s, bytes.as_mut_ptr(), size), OK);
-        assert_eq!(fmi3FreeFMUState(self.c, &mut s), OK);
-        assert!(s.is_null(), "fmi3FreeFMUState did not null the state");
-        self.messages.lock().unwrap().clear();
-        Some(bytes)
-    }
-    /// Every Float64 variable, time and the event indicators too; each value labelled with its
-    /// FMI 3.0 reference, or the table's for an array's element.
     fn all_reals(&self) -> (c_int, Vec<(u32, f64)>) {
         let vars: Vec<&Var3> = self.layout().vars.iter().filter(|v| v.ty == VarType::Real).collect();
         let vrs: Vec<u32> = vars.iter().map(|v| v.vr).collect();
@@ -194,9 +182,6 @@ impl Held for Inst {
     }
     fn instantiate_good(model: usize) -> Self {
         instantiate_as(model, false, false)
-    }
-    fn free_state(&self, state: &mut *mut c_void) -> c_int {
-        fmi3FreeFMUState(self.c, state)
     }
     fn free(self) {
         fmi3FreeInstance(self.c)
@@ -649,7 +634,7 @@ fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
                 return;
             }
         }
-        17..=20 => match state_call(op % 32 - 17, b, &mut w.states, inst, c, &STATE_CALLS, &before) {
+        17..=20 => match state_call(op % 32 - 17, b, &mut w.states, inst, &before) {
             Some(answer) => answer,
             None => return,
         },

@@ -261,21 +261,45 @@ pub trait Held: Sized {
     fn has_logger(&self) -> bool;
     /// Discards must reach the logger too (instantiated with loggingOn, no SetDebugLogging since).
     fn discards_logged(&self) -> bool;
+    /// The standard's FMU-state functions.
+    const STATES: StateCalls;
+    /// The instance pointer.
+    fn c(&self) -> *mut c_void;
     /// The instance's FMU state as bytes, or None where no state can be taken (Fatal).
-    fn fingerprint(&self) -> Option<Vec<u8>>;
+    fn fingerprint(&self) -> Option<Vec<u8>> {
+        let (c, calls) = (self.c(), &Self::STATES);
+        let mut s: *mut c_void = std::ptr::null_mut();
+        if (calls.get.1)(c, &mut s) != OK {
+            return None;
+        }
+        let mut size = 0usize;
+        assert_eq!((calls.size.1)(c, s, &mut size), OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!((calls.serialize.1)(c, s, bytes.as_mut_ptr(), size), OK);
+        assert_eq!((calls.free.1)(c, &mut s), OK);
+        assert!(s.is_null(), "{} did not null the state", calls.free.0);
+        self.messages().lock().unwrap().clear();
+        Some(bytes)
+    }
     /// Every Real (Float64) variable read in one call: the status, and each value with its
     /// value reference (the table's, for an array's elements).
     fn all_reals(&self) -> (c_int, Vec<(u32, f64)>);
     /// An instance of `model` made the right way.
     fn instantiate_good(model: usize) -> Self;
     /// Frees an FMU state through this instance.
-    fn free_state(&self, state: &mut *mut c_void) -> c_int;
+    fn free_state(&self, state: &mut *mut c_void) -> c_int {
+        (Self::STATES.free.1)(self.c(), state)
+    }
     /// Frees the instance.
     fn free(self);
 }
 
 impl Held for Inst {
     const PREFIX: &'static str = "fmi2";
+    const STATES: StateCalls = STATE_CALLS;
+    fn c(&self) -> *mut c_void {
+        self.c
+    }
     fn model(&self) -> usize {
         self.model
     }
@@ -288,23 +312,6 @@ impl Held for Inst {
     fn discards_logged(&self) -> bool {
         self.discards_logged.get()
     }
-    fn fingerprint(&self) -> Option<Vec<u8>> {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        if fmi2GetFMUstate(self.c, &mut s) != OK {
-            return None;
-        }
-        let mut size = 0usize;
-        assert_eq!(fmi2SerializedFMUstateSize(self.c, s, &mut size), OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut c_char, size),
-            OK
-        );
-        assert_eq!(fmi2FreeFMUstate(self.c, &mut s), OK);
-        assert!(s.is_null(), "fmi2FreeFMUstate did not null the state");
-        self.messages.lock().unwrap().clear();
-        Some(bytes)
-    }
     fn all_reals(&self) -> (c_int, Vec<(u32, f64)>) {
         let vrs = self.real_vrs();
         let mut xs = vec![f64::NAN; vrs.len()];
@@ -313,9 +320,6 @@ impl Held for Inst {
     }
     fn instantiate_good(model: usize) -> Self {
         instantiate_good(model)
-    }
-    fn free_state(&self, state: &mut *mut c_void) -> c_int {
-        fmi2FreeFMUstate(self.c, state)
     }
     fn free(self) {
         fmi2FreeInstance(self.c)
@@ -594,10 +598,9 @@ pub fn state_call<I: Held>(
     b: &mut Bytes,
     states: &mut Vec<(*mut c_void, usize)>,
     inst: &I,
-    c: *mut c_void,
-    calls: &StateCalls,
     before: &Option<Vec<u8>>,
 ) -> Option<(&'static str, c_int)> {
+    let (c, calls) = (inst.c(), &I::STATES);
     let id = MODELS[inst.model()].info.identifier;
     let answer = match op {
         0 => {
@@ -877,7 +880,7 @@ fn one_call(b: &mut Bytes, w: &mut World<Inst>) {
             let _ = last;
             return;
         }
-        21..=24 => match state_call(op % 32 - 21, b, &mut w.states, inst, c, &STATE_CALLS, &before) {
+        21..=24 => match state_call(op % 32 - 21, b, &mut w.states, inst, &before) {
             Some(answer) => answer,
             None => return,
         },
